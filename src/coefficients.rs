@@ -1,0 +1,72 @@
+//! The driver: `W_0` and `V_2, ..., V_2K` for a parameterisation.
+
+use crate::error::{Error, Result};
+use crate::expansion::Expansion;
+use crate::leading::leading_exponent;
+use crate::param::Parameterization;
+use crate::poly::Poly;
+use crate::solve::{LinearOperator, derive};
+
+/// The exponent `W = W_0 + e^2 V_2 + ... + e^2K V_2K` of the velocity `v = exp(W(e t))`.
+#[derive(Clone, Debug)]
+pub struct Coefficients {
+    pub param: Parameterization,
+    /// The Gaussian exponent, `1/2 - 6 tau^2` for the paper's parameterisation.
+    pub w0: Poly,
+    /// `v[k - 1] = V_2k`.
+    pub v: Vec<Poly>,
+    /// The linear operator of every order (as derived, up to the paper's normalisation).
+    pub operator: LinearOperator,
+    /// `V_2k` first appears in the residual at `e^(2k + lag)`.
+    pub lag: usize,
+    /// The right-hand side of the equation for `V_2`: `L[V_2] = first_rhs`.
+    pub first_rhs: Poly,
+}
+
+impl Coefficients {
+    /// The highest `k` computed.
+    pub fn order(&self) -> usize {
+        self.v.len()
+    }
+
+    /// `V_2k` for `k >= 1`, or `W_0` for `k = 0`.
+    pub fn term(&self, k: usize) -> &Poly {
+        if k == 0 { &self.w0 } else { &self.v[k - 1] }
+    }
+}
+
+/// Computes `W_0, V_2, ..., V_2K`; `progress(k, K)` is called after each `V_2k`.
+///
+/// After each order the solution is substituted back (all intermediates of that order are
+/// recomputed from `W`) and the residual at that order must be exactly zero.
+pub fn compute(param: Parameterization, order: usize, mut progress: impl FnMut(usize, usize)) -> Result<Coefficients> {
+    let guess_len = 2 * order + 12;
+    let n = param.n_coefficients(guess_len);
+    let w0 = leading_exponent(&n)?;
+    let derived = derive(&n, &w0)?;
+    if derived.lag % 2 != 0 || 2 * order + derived.lag + 2 > guess_len {
+        return Err(Error::Expansion(format!("unexpected lag {}", derived.lag)));
+    }
+    let mut ex = Expansion::new(n, w0.clone())?;
+    let mut v = Vec::with_capacity(order);
+    for k in 1..=order {
+        let stage = k + derived.lag / 2;
+        ex.advance_to(stage)?;
+        let rhs = -&ex.residual(stage);
+        let vk = derived.operator.solve_even(&rhs).map_err(|e| Error::Expansion(format!("V{}: {e}", 2 * k)))?;
+        ex.substitute(k, vk.clone())?;
+        if !ex.residual(stage).is_zero() {
+            return Err(Error::Expansion(format!("residual at e^{} is not zero after solving V{}", 2 * stage, 2 * k)));
+        }
+        v.push(vk);
+        progress(k, order);
+    }
+    Ok(Coefficients {
+        param,
+        w0,
+        v,
+        operator: derived.operator,
+        lag: derived.lag,
+        first_rhs: -&derived.first_rhs,
+    })
+}

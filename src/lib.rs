@@ -1,0 +1,11 @@
+pub mod coefficients;
+pub mod error;
+pub mod exact;
+pub mod expansion;
+pub mod leading;
+pub mod numeric;
+pub mod param;
+pub mod plot;
+pub mod poly;
+pub mod series;
+pub mod solve;

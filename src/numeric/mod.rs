@@ -1,0 +1,8 @@
+//! The floating-point side: the series as numbers, and independent numerical solutions to hold
+//! it against. Nothing here re-derives coefficients: formulas come from
+//! [`crate::coefficients`].
+
+pub mod chain;
+pub mod integrator;
+pub mod nesterenko;
+pub mod wave;

@@ -1,0 +1,142 @@
+//! How the exponent `n` of the force law depends on the small parameter `e`.
+//!
+//! The paper's choice is `(n+1)/(n-1) = 1/e^2`, i.e. `n = (1+e^2)/(1-e^2)`; the paper notes
+//! that any `n = 1 + O(e^2)` gives an expansion of the same form with different
+//! coefficients, and `1 + e^2` and `exp(e^2)` are offered too. All three are even in `e`, which
+//! the expansion relies on.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::Error;
+use crate::exact::{Int, One, Rat, Zero, factorial};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Parameterization {
+    /// `n = (1+e^2)/(1-e^2)`, the paper's Eq. (11).
+    Paper,
+    /// `n = 1 + e^2`.
+    Linear,
+    /// `n = exp(e^2)`.
+    Exp,
+}
+
+impl Parameterization {
+    pub const ALL: [Parameterization; 3] = [Parameterization::Paper, Parameterization::Linear, Parameterization::Exp];
+
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Parameterization::Paper => "paper",
+            Parameterization::Linear => "linear",
+            Parameterization::Exp => "exp",
+        }
+    }
+
+    /// `n(e)` in plain text.
+    pub fn formula(self) -> &'static str {
+        match self {
+            Parameterization::Paper => "(1+e^2)/(1-e^2)",
+            Parameterization::Linear => "1+e^2",
+            Parameterization::Exp => "exp(e^2)",
+        }
+    }
+
+    /// `n(e)` in LaTeX.
+    pub fn latex(self) -> &'static str {
+        match self {
+            Parameterization::Paper => r"\frac{1+\epsilon^2}{1-\epsilon^2}",
+            Parameterization::Linear => r"1+\epsilon^2",
+            Parameterization::Exp => r"\exp(\epsilon^2)",
+        }
+    }
+
+    /// Exact Taylor coefficients of `n(e)` in powers of `e`, indices `0..len` (odd ones zero).
+    pub fn n_coefficients(self, len: usize) -> Vec<Rat> {
+        (0..len)
+            .map(|i| {
+                if i % 2 == 1 {
+                    return Rat::zero();
+                }
+                let k = i / 2;
+                match (self, k) {
+                    (_, 0) => Rat::one(),
+                    // (1+x)/(1-x) = 1 + 2x + 2x^2 + ...
+                    (Parameterization::Paper, _) => Rat::from_integer(Int::from(2)),
+                    (Parameterization::Linear, 1) => Rat::one(),
+                    (Parameterization::Linear, _) => Rat::zero(),
+                    (Parameterization::Exp, _) => Rat::new(Int::one(), factorial(k)),
+                }
+            })
+            .collect()
+    }
+
+    /// `n` at a given `e` (floating point, for the numerics).
+    pub fn n_of_e(self, e: f64) -> f64 {
+        let x = e * e;
+        match self {
+            Parameterization::Paper => (1.0 + x) / (1.0 - x),
+            Parameterization::Linear => 1.0 + x,
+            Parameterization::Exp => x.exp(),
+        }
+    }
+
+    /// The `e > 0` at which this parameterisation gives `n` (requires `n > 1`).
+    pub fn e_of_n(self, n: f64) -> Result<f64, Error> {
+        if !n.is_finite() || n <= 1.0 {
+            return Err(Error::InvalidInput(format!("n must be a finite number greater than 1, got {n}")));
+        }
+        let x = match self {
+            Parameterization::Paper => (n - 1.0) / (n + 1.0),
+            Parameterization::Linear => n - 1.0,
+            Parameterization::Exp => n.ln(),
+        };
+        Ok(x.sqrt())
+    }
+}
+
+impl fmt::Display for Parameterization {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Parameterization {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        Parameterization::ALL.into_iter().find(|p| p.name() == s).ok_or_else(|| {
+            Error::InvalidInput(format!("unknown parameterisation '{s}' (expected paper, linear or exp)"))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn e_and_n_are_inverse() {
+        for p in Parameterization::ALL {
+            for n in [1.01, 1.5, 3.0] {
+                let e = p.e_of_n(n).unwrap();
+                assert!((p.n_of_e(e) - n).abs() < 1e-12, "{p} {n}");
+            }
+        }
+        assert!(Parameterization::Paper.e_of_n(1.0).is_err());
+        assert!(Parameterization::Paper.e_of_n(f64::NAN).is_err());
+    }
+
+    #[test]
+    fn coefficients_sum_to_n() {
+        let e: f64 = 0.1;
+        for p in Parameterization::ALL {
+            let sum: f64 = p
+                .n_coefficients(30)
+                .iter()
+                .enumerate()
+                .map(|(i, c)| num_traits::ToPrimitive::to_f64(c).unwrap() * e.powi(i as i32))
+                .sum();
+            assert!((sum - p.n_of_e(e)).abs() < 1e-15, "{p}");
+        }
+    }
+}

@@ -35,6 +35,26 @@ impl Coefficients {
     }
 }
 
+/// Orders above this are refused unless forced (see [`estimated_seconds`]).
+pub const ORDER_LIMIT: usize = 120;
+
+/// Rough wall time of [`compute`] in a release build on a 2-core machine of 2026 (measured
+/// 0.8 s at K = 50 and 8.7 s at K = 86; the cost grows like K^4.4).
+pub fn estimated_seconds(order: usize) -> f64 {
+    8.7 * (order as f64 / 86.0).powf(4.4)
+}
+
+/// Refuses orders above [`ORDER_LIMIT`] unless `force`, with the expected cost in the message.
+pub fn check_order(order: usize, force: bool) -> Result<()> {
+    if order > ORDER_LIMIT && !force {
+        return Err(Error::InvalidInput(format!(
+            "order {order} would take about {:.0} s (the limit without --force is {ORDER_LIMIT})",
+            estimated_seconds(order)
+        )));
+    }
+    Ok(())
+}
+
 /// Computes `W_0, V_2, ..., V_2K`; `progress(k, K)` is called after each `V_2k`.
 ///
 /// After each order the solution is substituted back (all intermediates of that order are

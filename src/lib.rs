@@ -1,11 +1,15 @@
 pub mod coefficients;
 pub mod error;
 pub mod exact;
+pub mod export;
 pub mod expansion;
+pub mod io;
 pub mod leading;
 pub mod numeric;
+pub mod paper;
 pub mod param;
 pub mod plot;
 pub mod poly;
 pub mod series;
 pub mod solve;
+pub mod verify;

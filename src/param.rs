@@ -71,6 +71,16 @@ impl Parameterization {
             .collect()
     }
 
+    /// `n` exactly at a rational `e^2`, where the closed form is rational (not for `exp`).
+    pub fn n_at_e_squared(self, x: &Rat) -> Option<Rat> {
+        let one = Rat::one();
+        match self {
+            Parameterization::Paper if x != &one => Some((&one + x) / (&one - x)),
+            Parameterization::Linear => Some(&one + x),
+            _ => None,
+        }
+    }
+
     /// `n` at a given `e` (floating point, for the numerics).
     pub fn n_of_e(self, e: f64) -> f64 {
         let x = e * e;

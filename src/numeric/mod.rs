@@ -4,5 +4,6 @@
 
 pub mod chain;
 pub mod integrator;
+pub mod mp;
 pub mod nesterenko;
 pub mod wave;

@@ -1,1 +1,556 @@
-//! (being written)
+//! The exact solitary wave, computed from the advance-delay equation itself.
+//!
+//! # The problem
+//!
+//! With unit delay between neighbouring balls, the displacement `u(t)` of one ball of the
+//! chain obeys the paper's Eq. (6),
+//!
+//! ```text
+//! u''(t) = [u(t+1) - u(t)]^n - [u(t) - u(t-1)]^n,      n > 1,
+//! ```
+//!
+//! and the solitary wave is the solution whose velocity `v = u'` is a positive even hump
+//! decaying to zero. Write `R(t) = u(t+1) - u(t)` for the compression of the contact ahead of
+//! the ball and `r(x) = R(x - 1/2)` for the same compression centred on the contact. Then
+//! `r = B * v` (the integral of `v` over a unit window), and integrating
+//! `v' = R(t)^n - R(t-1)^n` from `-inf` gives `v = B * r^n`, where `B` is the unit box on
+//! `[-1/2, 1/2]`. Together,
+//!
+//! ```text
+//! r = Lambda * r^n,    Lambda(s) = max(0, 1 - |s|),    v = B * r^n,
+//! ```
+//!
+//! with Fourier symbols `sinc^2(k/2)` for the hat `Lambda` and `sinc(k/2)` for the box
+//! (`sinc x = sin x / x`). This module solves the first equation by the Petviashvili iteration
+//! on a periodic grid, with the convolutions done by FFT, and recovers everything else from `r`.
+//!
+//! # Use
+//!
+//! ```
+//! use solitary::numeric::wave;
+//!
+//! let w = wave::solve(1.5)?;
+//! assert!(w.residual().fixed_point < 1e-13);
+//! // Velocity at an arbitrary time, and the same wave travelling with delay 1/2 between balls.
+//! let v = w.velocity_at(0.3);
+//! let fast = w.with_delay(0.5)?;
+//! assert!((fast.velocity_at(0.15) - 2f64.powi(5) * v).abs() < 1e-12 * fast.peak_velocity());
+//! # Ok::<(), solitary::error::Error>(())
+//! ```
+//!
+//! [`solve`] uses the automatic grid and defaults; [`solve_with`] takes [`Options`] (tolerance,
+//! acceleration, grid overrides). The returned [`Wave`] serialises to JSON with the profile as
+//! `"profile": {"t": [...], "v": [...]}`.
+//!
+//! # The grid
+//!
+//! The domain is `[-L/2, L/2)` with `L/2` where the Gaussian core `exp(1/2 - 6 e^2 t^2)`,
+//! `e^2 = (n-1)/(n+1)`, is `1e-20` of its peak, plus 1.5 delays; the true wave decays faster
+//! than that Gaussian. The spacing is `h = 1/(2m)` (it divides the half delay, so the shifts
+//! by `±1/2` between `r`, `R` and the equation of motion are index shifts) with `m` chosen
+//! from the estimated spectral width. After solving, the solver measures what the wave does
+//! at the edges of the domain and in the top third of its spectrum; if either is above
+//! [`DOMAIN_TAIL`] or [`SPECTRAL_TAIL`] it enlarges the domain or halves the spacing and
+//! solves again from the current solution. The grid used and both measurements are reported
+//! in [`Discretization`].
+//!
+//! # What is reported
+//!
+//! * Two residuals ([`Residual`]): `fixed_point = max|r - Lambda * r^n| / max r` on the grid,
+//!   the equation that was solved; and `equation`, the original `v' = R(t)^n - R(t-1)^n`
+//!   evaluated spectrally (`v' ` by differentiating `v`'s Fourier series, `R` recomputed as the
+//!   integral of `v` over `[t, t+1]`), as `max |v' - R(t)^n + R(t-1)^n| / max R^n`.
+//! * `momentum = int v dt`, `kinetic_energy = int v^2/2 dt`, and
+//!   `potential_energy = int R^(n+1)/(n+1) dt`. With the balls one delay apart, these are the
+//!   chain's momentum and energies averaged over one delay.
+//! * The virial identity `potential/kinetic = 2/(n+1)` ([`Virial`]). Proof:
+//!   `int r^(n+1) = int (B*v) r^n = int v (B*r^n) = int v^2` because `B` is symmetric.
+//! * Two more identities, `int R^n dt = int v dt` (the impulse through one contact is the
+//!   wave's momentum: integrate `v = B * r^n`, the box has unit mass) and
+//!   `int R dt = int v dt` (both are the final displacement `u(+inf)`); see
+//!   [`Wave::impulse`] and [`Wave::displacement`].
+//!
+//! # Scaling
+//!
+//! If `u(t)` solves the chain, so does `alpha^(2/(n-1)) u(alpha t)` (the paper's Sec. II); the
+//! wave then has delay `1/alpha` and velocity `alpha^((n+1)/(n-1)) v(alpha t)`.
+//! [`Wave::with_delay`], [`Wave::with_peak_velocity`] and [`Wave::scaled`] give that wave.
+
+mod anderson;
+mod grid;
+mod petviashvili;
+mod scaled;
+mod spectral;
+#[cfg(test)]
+mod tests;
+
+use serde::Serialize;
+
+pub use grid::Grid;
+pub use scaled::Scaled;
+
+use crate::error::{Error, Result};
+use petviashvili::Settings;
+use spectral::{Spectral, even_at, sinc};
+
+/// The largest `|r|` on the outer delay of the domain, relative to the peak, that is accepted
+/// as a truncated tail.
+pub const DOMAIN_TAIL: f64 = 1e-18;
+
+/// The largest sum of `|coefficients|` of `r^n` over the top third of the resolved
+/// wavenumbers, relative to `max r^n`, that is accepted as a resolved spectrum.
+pub const SPECTRAL_TAIL: f64 = 1e-15;
+
+/// Domain enlargements and spacing halvings allowed before giving up.
+const MAX_REGRIDS: usize = 4;
+
+/// How the Petviashvili iteration is accelerated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Acceleration {
+    /// The plain iteration; near `n = 1` it needs on the order of `30/(n-1)` steps.
+    Plain,
+    /// Anderson mixing with this many stored differences.
+    Anderson(usize),
+}
+
+/// Settings for [`solve_with`]; [`Options::default`] is what [`solve`] uses.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// The fixed-point residual that must be reached (the iteration continues past it to the
+    /// round-off floor, or to `1e-15`). Default `1e-13`.
+    pub tolerance: f64,
+    /// Default 5000.
+    pub max_iterations: usize,
+    /// Default `Anderson(8)`.
+    pub acceleration: Acceleration,
+    /// Nodes per half delay, `m` (spacing `1/(2m)`); `None` chooses from `n` and refines if
+    /// needed.
+    pub per_half_delay: Option<usize>,
+    /// Half-length of the domain; `None` chooses from `n` and enlarges if needed.
+    pub half_length: Option<f64>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            tolerance: 1e-13,
+            max_iterations: 5000,
+            acceleration: Acceleration::Anderson(8),
+            per_half_delay: None,
+            half_length: None,
+        }
+    }
+}
+
+/// The residual the iteration stops at when it has not yet met its round-off floor.
+const TARGET: f64 = 1e-15;
+
+/// Time grid and velocity, serialised as the JSON `profile`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Profile {
+    /// `N + 1` times from `-L/2` to `L/2` with spacing `h` (the end points are the same node
+    /// of the periodic grid, listed twice so that the profile is symmetric).
+    pub t: Vec<f64>,
+    pub v: Vec<f64>,
+}
+
+/// The two residuals; see the module docs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Residual {
+    /// `max |r - Lambda * r^n| / max r`.
+    pub fixed_point: f64,
+    /// `max |v' - R(t)^n + R(t-1)^n| / max R^n`, all evaluated spectrally.
+    pub equation: f64,
+}
+
+/// The virial identity `potential/kinetic = 2/(n+1)`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Virial {
+    /// Potential over kinetic energy, as computed.
+    pub ratio: f64,
+    /// `2/(n+1)`.
+    pub expected: f64,
+    /// `|ratio/expected - 1|`.
+    pub relative_error: f64,
+}
+
+/// The grid used and how well it holds the wave.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Discretization {
+    pub grid: Grid,
+    /// Largest `|r|` within one delay of the domain's edges, relative to `max r`.
+    pub domain_tail: f64,
+    /// Sum of `|coefficients|` of `r^n` over the top third of the wavenumbers, relative to
+    /// `max r^n`.
+    pub spectral_tail: f64,
+    /// Enlargements and refinements made after the first solve.
+    pub regrids: usize,
+}
+
+/// The unit-delay solitary wave for one exponent `n`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Wave {
+    n: f64,
+    profile: Profile,
+    compression: Vec<f64>,
+    force: Vec<f64>,
+    residual: Residual,
+    peak_velocity: f64,
+    peak_compression: f64,
+    momentum: f64,
+    impulse: f64,
+    displacement: f64,
+    kinetic_energy: f64,
+    potential_energy: f64,
+    virial: Virial,
+    iterations: usize,
+    discretization: Discretization,
+    /// Cosine coefficients of `v` and of the centred compression `r`, for interpolation.
+    #[serde(skip)]
+    velocity_series: Vec<f64>,
+    #[serde(skip)]
+    compression_series: Vec<f64>,
+}
+
+/// The wave for exponent `n` with the default [`Options`].
+pub fn solve(n: f64) -> Result<Wave> {
+    solve_with(n, &Options::default())
+}
+
+/// The wave for exponent `n`.
+pub fn solve_with(n: f64, options: &Options) -> Result<Wave> {
+    validate(n, options)?;
+    let settings = Settings {
+        target: TARGET.min(options.tolerance),
+        tolerance: options.tolerance,
+        max_iterations: options.max_iterations,
+        depth: match options.acceleration {
+            Acceleration::Plain => 0,
+            Acceleration::Anderson(depth) => depth,
+        },
+    };
+    let mut grid = Grid::new(
+        options
+            .per_half_delay
+            .unwrap_or_else(|| grid::per_half_delay_for(n)),
+        options
+            .half_length
+            .unwrap_or_else(|| grid::half_length_for(n)),
+    )?;
+    let e2 = grid::e_squared(n);
+    let mut r: Vec<f64> = (0..=grid.points / 2)
+        .map(|j| {
+            let t = grid.time(j);
+            (0.5 - 6.0 * e2 * t * t).exp()
+        })
+        .collect();
+    let mut iterations = 0;
+    let mut regrids = 0;
+    loop {
+        let mut spectral = Spectral::new(&grid);
+        let converged = petviashvili::iterate(&mut spectral, n, r, &settings)?;
+        iterations += converged.iterations;
+        r = converged.r;
+        let domain_tail = domain_tail(&grid, &r);
+        let spectral_tail = spectral_tail(&mut spectral, &r, n);
+        let wide_enough = domain_tail <= DOMAIN_TAIL || options.half_length.is_some();
+        let fine_enough = spectral_tail <= SPECTRAL_TAIL || options.per_half_delay.is_some();
+        if wide_enough && fine_enough {
+            let discretization = Discretization {
+                grid,
+                domain_tail,
+                spectral_tail,
+                regrids,
+            };
+            return Ok(finish(n, &mut spectral, r, iterations, discretization));
+        }
+        if regrids == MAX_REGRIDS {
+            return Err(Error::Numeric(format!(
+                "for n = {n} the wave was not contained in the domain or not resolved after \
+                 {MAX_REGRIDS} regrids (edge {domain_tail:.1e}, spectral tail \
+                 {spectral_tail:.1e}, {} points)",
+                grid.points
+            )));
+        }
+        regrids += 1;
+        (grid, r) = if wide_enough {
+            refine(&grid, &mut spectral, &r)?
+        } else {
+            enlarge(&grid, &r)?
+        };
+    }
+}
+
+fn validate(n: f64, options: &Options) -> Result<()> {
+    if !(n.is_finite() && n > 1.0) {
+        return Err(Error::InvalidInput(format!(
+            "the force exponent n must be a finite number above 1, got {n}"
+        )));
+    }
+    if !(options.tolerance.is_finite() && options.tolerance > 0.0) {
+        return Err(Error::InvalidInput(format!(
+            "the tolerance must be a positive number, got {}",
+            options.tolerance
+        )));
+    }
+    if options.max_iterations == 0 {
+        return Err(Error::InvalidInput(
+            "at least one iteration is needed".into(),
+        ));
+    }
+    Ok(())
+}
+
+fn domain_tail(grid: &Grid, r: &[f64]) -> f64 {
+    let edge = 2 * grid.per_half_delay;
+    let outer = r.len().saturating_sub(edge + 1);
+    r[outer..].iter().fold(0.0_f64, |m, x| m.max(x.abs())) / r[0]
+}
+
+fn spectral_tail(spectral: &mut Spectral, r: &[f64], n: f64) -> f64 {
+    let force: Vec<f64> = r.iter().map(|x| x.max(0.0).powf(n)).collect();
+    let a = spectral.cosine_coefficients(&force);
+    let top = 2 * a.len() / 3;
+    a[top..].iter().map(|c| c.abs()).sum::<f64>() / force[0]
+}
+
+/// The same domain with half the spacing, `r` carried over by its Fourier series.
+fn refine(grid: &Grid, spectral: &mut Spectral, r: &[f64]) -> Result<(Grid, Vec<f64>)> {
+    let points = 2 * grid.points;
+    if points > grid::MAX_POINTS {
+        return Err(Error::Numeric(format!(
+            "resolving the wave would need more than {} points",
+            grid::MAX_POINTS
+        )));
+    }
+    let finer = Grid {
+        points,
+        per_half_delay: 2 * grid.per_half_delay,
+        spacing: grid.spacing / 2.0,
+        length: grid.length,
+    };
+    let mut a = spectral.cosine_coefficients(r);
+    // The old Nyquist term is split between +-k on the finer grid.
+    if let Some(last) = a.last_mut() {
+        *last /= 2.0;
+    }
+    a.resize(points / 2 + 1, 0.0);
+    let mut fine = Spectral::new(&finer);
+    // `a` is normalised by the old size; the new inverse transform needs no further scale.
+    let values = fine.synthesize_even(&a, |_| 1.0);
+    Ok((finer, values))
+}
+
+/// A domain about 1.5 times longer with the same spacing, `r` extended by zeros.
+fn enlarge(grid: &Grid, r: &[f64]) -> Result<(Grid, Vec<f64>)> {
+    let wider = Grid::new(grid.per_half_delay, 0.75 * grid.length)?;
+    let mut values = r.to_vec();
+    values.resize(wider.points / 2 + 1, 0.0);
+    Ok((wider, values))
+}
+
+/// Everything the [`Wave`] reports, from the converged centred compression `r`.
+fn finish(
+    n: f64,
+    spectral: &mut Spectral,
+    r: Vec<f64>,
+    iterations: usize,
+    discretization: Discretization,
+) -> Wave {
+    let grid = discretization.grid;
+    let points = grid.points;
+    let m = grid.per_half_delay;
+    let h = grid.spacing;
+    let force_centred: Vec<f64> = r.iter().map(|x| x.max(0.0).powf(n)).collect();
+    let force_series = spectral.cosine_coefficients(&force_centred);
+    let velocity_series: Vec<f64> = force_series
+        .iter()
+        .zip(spectral.wavenumbers())
+        .map(|(a, &k)| a * sinc(k / 2.0))
+        .collect();
+    let v = spectral.synthesize_even(&velocity_series, |_| 1.0);
+    let fixed_image = spectral.synthesize_even(&force_series, |k| sinc(k / 2.0).powi(2));
+    let fixed_point = petviashvili::relative_difference(&r, &fixed_image);
+
+    // The original equation, with R recomputed from v rather than taken from the iterate.
+    let from_velocity = spectral.synthesize_even(&velocity_series, |k| sinc(k / 2.0));
+    let acceleration = spectral.derivative_full(&velocity_series);
+    let contact = |j: usize| even_at(&from_velocity, points, j).max(0.0).powf(n);
+    let peak_force = force_centred[0];
+    let equation = (0..points)
+        .map(|j| (acceleration[j] - contact(j + m) + contact(j + points - m)).abs())
+        .fold(0.0_f64, f64::max)
+        / peak_force;
+
+    let integral = |f: &dyn Fn(f64) -> f64, values: &[f64]| {
+        let last = values.len() - 1;
+        let inner: f64 = values[1..last].iter().map(|&x| f(x)).sum();
+        h * (f(values[0]) + f(values[last]) + 2.0 * inner)
+    };
+    let momentum = integral(&|x| x, &v);
+    let kinetic_energy = integral(&|x| x * x / 2.0, &v);
+    let potential_energy = integral(&|x| x.max(0.0).powf(n + 1.0) / (n + 1.0), &r);
+    let impulse = integral(&|x| x, &force_centred);
+    let displacement = integral(&|x| x, &r);
+    let ratio = potential_energy / kinetic_energy;
+    let expected = 2.0 / (n + 1.0);
+
+    // Profile times t_i = (i - N/2) h; node i is full-grid index i + N/2 (mod N), and
+    // R(t) = r(t + 1/2) is m nodes further on.
+    let t: Vec<f64> = (0..=points)
+        .map(|i| (i as f64 - (points / 2) as f64) * h)
+        .collect();
+    let velocity: Vec<f64> = (0..=points)
+        .map(|i| even_at(&v, points, i + points / 2))
+        .collect();
+    let compression: Vec<f64> = (0..=points)
+        .map(|i| even_at(&r, points, i + points / 2 + m))
+        .collect();
+    let force = compression.iter().map(|x| x.max(0.0).powf(n)).collect();
+    let compression_series = spectral.cosine_coefficients(&r);
+    Wave {
+        n,
+        profile: Profile { t, v: velocity },
+        compression,
+        force,
+        residual: Residual {
+            fixed_point,
+            equation,
+        },
+        peak_velocity: v[0],
+        peak_compression: r[0],
+        momentum,
+        impulse,
+        displacement,
+        kinetic_energy,
+        potential_energy,
+        virial: Virial {
+            ratio,
+            expected,
+            relative_error: (ratio / expected - 1.0).abs(),
+        },
+        iterations,
+        discretization,
+        velocity_series: significant(velocity_series),
+        compression_series: significant(compression_series),
+    }
+}
+
+/// The series without its trailing coefficients below `1e-20` of the largest: they are
+/// round-off, and leaving them out makes interpolation cheaper.
+fn significant(mut a: Vec<f64>) -> Vec<f64> {
+    let largest = a.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let keep = a
+        .iter()
+        .rposition(|c| c.abs() > 1e-20 * largest)
+        .map_or(1, |i| i + 1);
+    a.truncate(keep);
+    a
+}
+
+impl Wave {
+    /// The force exponent.
+    pub fn n(&self) -> f64 {
+        self.n
+    }
+
+    /// The velocity on the grid.
+    pub fn profile(&self) -> &Profile {
+        &self.profile
+    }
+
+    /// `R(t) = u(t+1) - u(t)` at the profile's times.
+    pub fn compression(&self) -> &[f64] {
+        &self.compression
+    }
+
+    /// `R(t)^n`, the contact force, at the profile's times.
+    pub fn force(&self) -> &[f64] {
+        &self.force
+    }
+
+    pub fn residual(&self) -> Residual {
+        self.residual
+    }
+
+    /// `v(0)`, the largest velocity.
+    pub fn peak_velocity(&self) -> f64 {
+        self.peak_velocity
+    }
+
+    /// `max R = R(-1/2)`.
+    pub fn peak_compression(&self) -> f64 {
+        self.peak_compression
+    }
+
+    /// `int v dt`.
+    pub fn momentum(&self) -> f64 {
+        self.momentum
+    }
+
+    /// `int R^n dt`, equal to the momentum.
+    pub fn impulse(&self) -> f64 {
+        self.impulse
+    }
+
+    /// `int R dt = u(+inf)`, equal to the momentum.
+    pub fn displacement(&self) -> f64 {
+        self.displacement
+    }
+
+    /// `int v^2/2 dt`.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.kinetic_energy
+    }
+
+    /// `int R^(n+1)/(n+1) dt`.
+    pub fn potential_energy(&self) -> f64 {
+        self.potential_energy
+    }
+
+    pub fn virial(&self) -> Virial {
+        self.virial
+    }
+
+    /// Petviashvili maps evaluated, over all grids.
+    pub fn iterations(&self) -> usize {
+        self.iterations
+    }
+
+    pub fn discretization(&self) -> Discretization {
+        self.discretization
+    }
+
+    /// `v(t)` by trigonometric interpolation: absolute error about `1e-16` times the peak, so
+    /// values below that are round-off. Outside the domain, where the wave is below
+    /// [`DOMAIN_TAIL`] of its peak, the result is 0.
+    pub fn velocity_at(&self, t: f64) -> f64 {
+        self.series_at(&self.velocity_series, t)
+    }
+
+    /// `R(t) = u(t+1) - u(t)`, as accurate as [`Wave::velocity_at`].
+    pub fn compression_at(&self, t: f64) -> f64 {
+        self.series_at(&self.compression_series, t + 0.5)
+    }
+
+    /// The contact force `R(t)^n`.
+    pub fn force_at(&self, t: f64) -> f64 {
+        self.compression_at(t).max(0.0).powf(self.n)
+    }
+
+    fn series_at(&self, a: &[f64], t: f64) -> f64 {
+        let length = self.discretization.grid.length;
+        if !(t.abs() <= length / 2.0) {
+            return 0.0;
+        }
+        let nyquist = self.discretization.grid.points / 2;
+        let theta = 2.0 * std::f64::consts::PI * t / length;
+        a.iter()
+            .enumerate()
+            .map(|(j, c)| {
+                let weight = if j == 0 || j == nyquist { 1.0 } else { 2.0 };
+                weight * c * (j as f64 * theta).cos()
+            })
+            .sum()
+    }
+}

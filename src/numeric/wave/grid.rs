@@ -1,0 +1,118 @@
+//! The periodic grid, chosen from `n`.
+
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+
+/// The largest grid accepted, so that a request for `n` extremely close to 1 fails with a
+/// message instead of exhausting memory.
+pub const MAX_POINTS: usize = 1 << 22;
+
+/// A periodic grid of `points` nodes `t_j = j h` on `[-L/2, L/2)` with `h = 1/(2m)`.
+///
+/// The spacing divides the half delay, so the shifts by `±1/2` that relate the centred
+/// compression `r` to `R(t) = r(t + 1/2)` and to the equation of motion are exact index
+/// shifts.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Grid {
+    /// `N`, even.
+    pub points: usize,
+    /// `m`, nodes per half delay.
+    pub per_half_delay: usize,
+    /// `h = 1/(2m)`.
+    pub spacing: f64,
+    /// `L = N h`, the period of the computational domain.
+    pub length: f64,
+}
+
+impl Grid {
+    /// The grid with `m` nodes per half delay covering at least `[-half_length, half_length]`.
+    pub fn new(per_half_delay: usize, half_length: f64) -> Result<Grid> {
+        if per_half_delay == 0 {
+            return Err(Error::InvalidInput(
+                "the grid needs at least one node per half delay".into(),
+            ));
+        }
+        if !(half_length.is_finite() && half_length > 1.0) {
+            return Err(Error::InvalidInput(format!(
+                "the half-length of the domain must be a number above 1 (the wave is wider than \
+                 one delay), got {half_length}"
+            )));
+        }
+        let spacing = 0.5 / per_half_delay as f64;
+        let needed = (2.0 * half_length / spacing).ceil();
+        if needed > MAX_POINTS as f64 {
+            return Err(Error::InvalidInput(format!(
+                "the grid would need {needed:.0} points, more than the {MAX_POINTS} allowed; \
+                 use a coarser spacing, a shorter domain or an n further from 1"
+            )));
+        }
+        let points = smooth_even_at_least(needed as usize);
+        Ok(Grid {
+            points,
+            per_half_delay,
+            spacing,
+            length: points as f64 * spacing,
+        })
+    }
+
+    /// The grid chosen for exponent `n`: see [`half_length_for`] and [`per_half_delay_for`].
+    pub fn for_exponent(n: f64) -> Result<Grid> {
+        Grid::new(per_half_delay_for(n), half_length_for(n))
+    }
+
+    /// The time of full-grid node `j` (`j` in `0..N`, wrapping at `N/2`).
+    pub fn time(&self, j: usize) -> f64 {
+        if j <= self.points / 2 {
+            j as f64 * self.spacing
+        } else {
+            -((self.points - j) as f64) * self.spacing
+        }
+    }
+}
+
+/// `e^2 = (n-1)/(n+1)`, the paper's small parameter.
+pub(super) fn e_squared(n: f64) -> f64 {
+    (n - 1.0) / (n + 1.0)
+}
+
+/// The half-length of the domain for exponent `n`.
+///
+/// The wave's core is the Gaussian `exp(1/2 - 6 e^2 t^2)` and its tails fall faster than any
+/// Gaussian (the paper's Sec. IV), so where that Gaussian is `1e-20` of its peak the wave is
+/// smaller still. One more delay covers the half-delay offset of the compression and leaves
+/// a margin that the solver checks afterwards.
+pub fn half_length_for(n: f64) -> f64 {
+    (20.0 * std::f64::consts::LN_10 / (6.0 * e_squared(n))).sqrt() + 1.5
+}
+
+/// Nodes per half delay for exponent `n`.
+pub fn per_half_delay_for(n: f64) -> usize {
+    let e = e_squared(n).sqrt();
+    // The Gaussian core's spectrum exp(-k^2/(24 e^2)) falls to 1e-20 at k = 33 e; the
+    // super-exponential tails make the wave analytic in a strip of width about
+    // pi/(2 ln n), whose spectrum exp(-k pi/(2 ln n)) falls to 1e-20 at k = 29 ln n.
+    let k = (33.0 * e).max(29.0 * n.ln());
+    let m = (k / (2.0 * std::f64::consts::PI)).ceil() as usize;
+    // At least eight nodes per delay so the tabulated profile is smooth to the eye, which
+    // the accuracy alone does not need near n = 1.
+    m.max(4)
+}
+
+/// The smallest even number `>= n` whose prime factors are 2, 3 and 5, sizes the FFT handles
+/// fastest.
+fn smooth_even_at_least(n: usize) -> usize {
+    let mut candidate = n.max(2).next_multiple_of(2);
+    loop {
+        let mut rest = candidate;
+        for p in [2, 3, 5] {
+            while rest % p == 0 {
+                rest /= p;
+            }
+        }
+        if rest == 1 {
+            return candidate;
+        }
+        candidate += 2;
+    }
+}

@@ -1,0 +1,130 @@
+//! The scaling symmetry of Sec. II: the wave with another delay between balls.
+
+use super::{Profile, Wave};
+use crate::error::{Error, Result};
+
+/// The unit-delay wave seen through `t -> alpha t`: delay `1/alpha`, velocity
+/// `alpha^((n+1)/(n-1)) v(alpha t)`, compression `alpha^(2/(n-1)) R(alpha t)`.
+#[derive(Clone, Copy, Debug)]
+pub struct Scaled<'a> {
+    wave: &'a Wave,
+    alpha: f64,
+    /// `alpha^((n+1)/(n-1))`.
+    velocity: f64,
+    /// `alpha^(2/(n-1))`.
+    compression: f64,
+    /// `alpha^((n+3)/(n-1))`.
+    energy: f64,
+}
+
+impl Wave {
+    /// The wave with time scaled by `alpha > 0`, i.e. with delay `1/alpha`.
+    pub fn scaled(&self, alpha: f64) -> Result<Scaled<'_>> {
+        if !(alpha.is_finite() && alpha > 0.0) {
+            return Err(Error::InvalidInput(format!(
+                "the time scale must be a positive number, got {alpha}"
+            )));
+        }
+        let power = |p: f64| (p * alpha.ln()).exp();
+        let velocity = power((self.n + 1.0) / (self.n - 1.0));
+        let compression = power(2.0 / (self.n - 1.0));
+        let energy = power((self.n + 3.0) / (self.n - 1.0));
+        if [velocity, compression, energy]
+            .iter()
+            .any(|f| !(f.is_normal() && f.is_finite()))
+        {
+            return Err(Error::InvalidInput(format!(
+                "scaling the n = {} wave to delay {} puts its velocities or energies beyond \
+                 the range of floating point",
+                self.n,
+                1.0 / alpha
+            )));
+        }
+        Ok(Scaled {
+            wave: self,
+            alpha,
+            velocity,
+            compression,
+            energy,
+        })
+    }
+
+    /// The wave with `delay` between successive balls.
+    pub fn with_delay(&self, delay: f64) -> Result<Scaled<'_>> {
+        if !(delay.is_finite() && delay > 0.0) {
+            return Err(Error::InvalidInput(format!(
+                "the delay between balls must be a positive number, got {delay}"
+            )));
+        }
+        self.scaled(1.0 / delay)
+    }
+
+    /// The wave whose largest velocity is `peak`.
+    pub fn with_peak_velocity(&self, peak: f64) -> Result<Scaled<'_>> {
+        if !(peak.is_finite() && peak > 0.0) {
+            return Err(Error::InvalidInput(format!(
+                "the peak velocity must be a positive number, got {peak}"
+            )));
+        }
+        let exponent = (self.n - 1.0) / (self.n + 1.0);
+        self.scaled(((peak / self.peak_velocity).ln() * exponent).exp())
+    }
+}
+
+impl Scaled<'_> {
+    /// The time scale relative to the unit-delay wave.
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    /// The delay between successive balls, `1/alpha`.
+    pub fn delay(&self) -> f64 {
+        1.0 / self.alpha
+    }
+
+    pub fn velocity_at(&self, t: f64) -> f64 {
+        self.velocity * self.wave.velocity_at(self.alpha * t)
+    }
+
+    /// `R(t) = u(t + delay) - u(t)`.
+    pub fn compression_at(&self, t: f64) -> f64 {
+        self.compression * self.wave.compression_at(self.alpha * t)
+    }
+
+    pub fn force_at(&self, t: f64) -> f64 {
+        self.compression_at(t).max(0.0).powf(self.wave.n)
+    }
+
+    pub fn peak_velocity(&self) -> f64 {
+        self.velocity * self.wave.peak_velocity
+    }
+
+    pub fn peak_compression(&self) -> f64 {
+        self.compression * self.wave.peak_compression
+    }
+
+    /// `int v dt`, which scales as `alpha^(2/(n-1))`.
+    pub fn momentum(&self) -> f64 {
+        self.velocity / self.alpha * self.wave.momentum
+    }
+
+    /// `int v^2/2 dt`. Averaged over one delay the chain's kinetic energy is this divided by
+    /// the delay.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.energy * self.wave.kinetic_energy
+    }
+
+    /// `int R^(n+1)/(n+1) dt`.
+    pub fn potential_energy(&self) -> f64 {
+        self.energy * self.wave.potential_energy
+    }
+
+    /// The velocity on the unit-delay wave's grid, stretched to this delay.
+    pub fn profile(&self) -> Profile {
+        let profile = &self.wave.profile;
+        Profile {
+            t: profile.t.iter().map(|t| t / self.alpha).collect(),
+            v: profile.v.iter().map(|v| self.velocity * v).collect(),
+        }
+    }
+}

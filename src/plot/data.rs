@@ -1,0 +1,149 @@
+//! Checking a chart and turning its points into axis units, recording what cannot be shown.
+
+use std::fmt;
+
+use super::axis::{self, Fitted};
+use super::chart::{Annotation, Chart, Orientation, ReferenceLine, Scale};
+use crate::error::{Error, Result};
+
+/// Points of one series that `render` left out, and why. Returned rather than treated as an
+/// error, because a log axis of speeds, say, legitimately meets a few exact zeros.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Dropped {
+    /// Index of the series in `Chart::series`.
+    pub series: usize,
+    pub label: String,
+    pub count: usize,
+    pub reason: DropReason,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DropReason {
+    /// x or y is NaN or infinite.
+    NotFinite,
+    /// x `<= 0` on a log x axis.
+    NotPositiveX,
+    /// y `<= 0` on a log y axis.
+    NotPositiveY,
+}
+
+impl fmt::Display for Dropped {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let why = match self.reason {
+            DropReason::NotFinite => "are not finite",
+            DropReason::NotPositiveX => "have x <= 0 on the log10 x axis",
+            DropReason::NotPositiveY => "have y <= 0 on the log10 y axis",
+        };
+        write!(
+            f,
+            "series {} ({:?}): {} points {why} and were not drawn",
+            self.series, self.label, self.count
+        )
+    }
+}
+
+/// A chart checked and converted: both axes fitted, every series point in axis units or
+/// `None` where it cannot be shown (which also breaks a line there), and the reference lines
+/// and annotations in axis units, in the chart's order.
+pub(super) struct Prepared {
+    pub x: Fitted,
+    pub y: Fitted,
+    pub series: Vec<Vec<Option<(f64, f64)>>>,
+    pub references: Vec<f64>,
+    pub annotations: Vec<(f64, f64)>,
+    pub dropped: Vec<Dropped>,
+}
+
+/// `x_ticks` and `y_ticks` are roughly how many labelled ticks fit along each axis.
+pub(super) fn prepare(chart: &Chart, x_ticks: usize, y_ticks: usize) -> Result<Prepared> {
+    if chart.series.is_empty() {
+        return Err(Error::InvalidInput("the chart has no series to plot.".into()));
+    }
+    let (xs, ys) = (chart.x.scale, chart.y.scale);
+    let mut dropped = Vec::new();
+    let mut series = Vec::with_capacity(chart.series.len());
+    // Every series contributes a shown point or is an error, so this ends finite.
+    let mut extent = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    for (i, s) in chart.series.iter().enumerate() {
+        let mut counts = [0usize; 3];
+        let converted: Vec<_> = s
+            .points
+            .iter()
+            .map(|&(x, y)| {
+                let why = if !(x.is_finite() && y.is_finite()) {
+                    DropReason::NotFinite
+                } else {
+                    match (axis::to_axis_units(xs, x), axis::to_axis_units(ys, y)) {
+                        (Some(u), Some(v)) => return Some((u, v)),
+                        (None, _) => DropReason::NotPositiveX,
+                        (_, None) => DropReason::NotPositiveY,
+                    }
+                };
+                counts[why as usize] += 1;
+                None
+            })
+            .collect();
+        if converted.iter().all(Option::is_none) {
+            return Err(Error::InvalidInput(nothing_to_show(i, &s.label, s.points.len(), xs, ys)));
+        }
+        for &(u, v) in converted.iter().flatten() {
+            let [a, b, c, d] = extent;
+            extent = [a.min(u), b.max(u), c.min(v), d.max(v)];
+        }
+        let reasons = [DropReason::NotFinite, DropReason::NotPositiveX, DropReason::NotPositiveY];
+        for (count, reason) in counts.into_iter().zip(reasons) {
+            if count > 0 {
+                dropped.push(Dropped { series: i, label: s.label.clone(), count, reason });
+            }
+        }
+        series.push(converted);
+    }
+    let [x0, x1, y0, y1] = extent;
+    Ok(Prepared {
+        x: axis::fit(&chart.x, "x", (x0, x1), x_ticks)?,
+        y: axis::fit(&chart.y, "y", (y0, y1), y_ticks)?,
+        series,
+        references: chart.reference_lines.iter().map(|r| reference(chart, r)).collect::<Result<_>>()?,
+        annotations: chart.annotations.iter().map(|a| annotation(chart, a)).collect::<Result<_>>()?,
+        dropped,
+    })
+}
+
+/// Unlike a series point, a reference line or annotation is a single deliberate value, so
+/// one the axis cannot show is an error rather than a note.
+fn reference(chart: &Chart, line: &ReferenceLine) -> Result<f64> {
+    let (axis, name) = match line.orientation {
+        Orientation::Horizontal => (&chart.y, "y"),
+        Orientation::Vertical => (&chart.x, "x"),
+    };
+    axis::to_axis_units(axis.scale, line.value).ok_or_else(|| {
+        Error::InvalidInput(format!(
+            "the reference line {name} = {} cannot be shown on the {name} axis.",
+            line.value
+        ))
+    })
+}
+
+fn annotation(chart: &Chart, a: &Annotation) -> Result<(f64, f64)> {
+    let x = axis::to_axis_units(chart.x.scale, a.x);
+    let y = axis::to_axis_units(chart.y.scale, a.y);
+    x.zip(y).ok_or_else(|| {
+        Error::InvalidInput(format!(
+            "the annotation {:?} at ({}, {}) cannot be placed on these axes.",
+            a.text, a.x, a.y
+        ))
+    })
+}
+
+fn nothing_to_show(i: usize, label: &str, len: usize, xs: Scale, ys: Scale) -> String {
+    let what = match (len, xs, ys) {
+        (0, _, _) => "has no points",
+        (_, Scale::Log10, Scale::Log10) => {
+            "has no finite point with x > 0 and y > 0 for its log10 axes"
+        }
+        (_, Scale::Log10, Scale::Linear) => "has no finite point with x > 0 for the log10 x axis",
+        (_, Scale::Linear, Scale::Log10) => "has no finite point with y > 0 for the log10 y axis",
+        (_, Scale::Linear, Scale::Linear) => "has no finite point",
+    };
+    format!("series {i} ({label:?}) {what}, so it cannot be plotted.")
+}

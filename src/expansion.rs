@@ -242,3 +242,45 @@ fn solve_first_order(w0: &Poly, rhs: &Poly) -> std::result::Result<Poly, String>
     let num = (0..top).map(|j| &beta[j] * bn.pow(depth - s[j])).collect();
     Ok(Poly::from_parts(num, rhs.denominator() * bn.pow(depth)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::rat;
+
+    fn expansion() -> Expansion {
+        let n = crate::param::Parameterization::Paper.n_coefficients(20);
+        Expansion::new(n, Poly::from_coeffs(&[rat(1, 2), rat(0, 1), rat(-6, 1)])).unwrap()
+    }
+
+    fn streams(e: &Expansion) -> Vec<Vec<Poly>> {
+        let upto = 2 * e.stages;
+        [&e.delta, &e.x, &e.a, &e.l, &e.psi, &e.z, &e.y].iter().map(|v| v[..upto].to_vec()).collect()
+    }
+
+    #[test]
+    fn substitute_equals_recomputing_the_stages() {
+        // Any even polynomial will do: the update must be exact, not just at the solution.
+        let v2 = Poly::from_coeffs(&[rat(3, 7), rat(0, 1), rat(-2, 5), rat(0, 1), rat(1, 3)]);
+        let v4 = Poly::from_coeffs(&[rat(-1, 9), rat(0, 1), rat(5, 4)]);
+        let mut updated = expansion();
+        updated.advance_to(2).unwrap();
+        updated.substitute(1, v2.clone()).unwrap();
+        updated.advance_to(3).unwrap();
+        updated.substitute(2, v4.clone()).unwrap();
+
+        let mut fresh = expansion();
+        fresh.set_w(2, v2);
+        fresh.set_w(4, v4);
+        fresh.advance_to(3).unwrap();
+        assert_eq!(streams(&updated), streams(&fresh));
+        assert_eq!(updated.residual(3), fresh.residual(3));
+    }
+
+    #[test]
+    fn substitute_refuses_the_wrong_state() {
+        let mut e = expansion();
+        e.advance_to(1).unwrap();
+        assert!(e.substitute(1, Poly::one()).is_err());
+    }
+}

@@ -3,6 +3,7 @@ pub mod error;
 pub mod exact;
 pub mod export;
 pub mod expansion;
+pub mod interop;
 pub mod io;
 pub mod leading;
 pub mod numeric;

@@ -238,18 +238,60 @@ impl Poly {
         let la = terms.iter().fold(Den::one(), |l, (_, a, _)| l.lcm(&a.den));
         let lb = terms.iter().fold(Den::one(), |l, (_, _, b)| l.lcm(&b.den));
         let len = terms.iter().map(|(_, a, b)| a.len() + b.len() - 1).max().unwrap_or(0);
-        let mut num = vec![Int::zero(); len];
-        for (w, a, b) in terms {
-            let fa = la.quotient(&a.den) * Int::from(w);
-            let fb = lb.quotient(&b.den);
-            for (acc, c) in num.iter_mut().zip(raw_product(a, b)) {
-                if !c.is_zero() {
-                    *acc += c * &fa * &fb;
+        let partial = |part: &[(i64, &Poly, &Poly)]| -> Vec<Int> {
+            let mut num = vec![Int::zero(); len];
+            for (w, a, b) in part {
+                let fa = la.quotient(&a.den) * Int::from(*w);
+                let fb = lb.quotient(&b.den);
+                let f = fa * fb;
+                for (acc, c) in num.iter_mut().zip(raw_product(a, b)) {
+                    if !c.is_zero() {
+                        *acc += c * &f;
+                    }
                 }
             }
-        }
+            num
+        };
+        let work: usize = terms.iter().map(|(_, a, b)| a.len() * b.len()).sum();
+        let threads = worker_threads().min(terms.len());
+        let num = if threads > 1 && work >= PARALLEL_WORK {
+            // Interleave the terms so each thread gets a similar mix of sizes.
+            let parts: Vec<Vec<(i64, &Poly, &Poly)>> =
+                (0..threads).map(|t| terms.iter().skip(t).step_by(threads).copied().collect()).collect();
+            let sums: Vec<Vec<Int>> = std::thread::scope(|scope| {
+                let handles: Vec<_> = parts[1..].iter().map(|p| scope.spawn(|| partial(p))).collect();
+                let mut out = vec![partial(&parts[0])];
+                out.extend(handles.into_iter().map(|h| h.join().expect("convolution worker")));
+                out
+            });
+            let mut it = sums.into_iter();
+            let mut total = it.next().expect("one part");
+            for part in it {
+                for (acc, x) in total.iter_mut().zip(part) {
+                    *acc += x;
+                }
+            }
+            total
+        } else {
+            partial(&terms)
+        };
         Poly::reduced(num, la.mul(&lb))
     }
+}
+
+/// Convolutions with at least this many coefficient pairs are split across threads.
+const PARALLEL_WORK: usize = 4096;
+
+/// Threads for large convolutions: the machine's parallelism, or `SOLITARY_THREADS` if set.
+fn worker_threads() -> usize {
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| {
+        std::env::var("SOLITARY_THREADS")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .max(1)
+    })
 }
 
 /// The numerators of `a b` (over `den a * den b`), packing polynomials of one parity in

@@ -52,6 +52,12 @@ fn prime_info(p: u32) -> Prime {
     primes[primes.binary_search_by_key(&p, |q| q.p).expect("small prime")]
 }
 
+/// `x mod m` for a word-sized `m`, by Horner over the 64-bit digits from the top (num-bigint's
+/// own `%` takes its general long-division path here).
+fn rem_word(x: &BigUint, m: u64) -> u64 {
+    x.iter_u64_digits().rev().fold(0u64, |r, d| (((u128::from(r) << 64) | u128::from(d)) % u128::from(m)) as u64)
+}
+
 /// The exponent of `p` in `x != 0`, capped at `cap`: one word-sized remainder per `k` powers.
 fn valuation(x: &BigUint, prime: Prime, cap: u32) -> u32 {
     if prime.p == 2 {
@@ -61,7 +67,7 @@ fn valuation(x: &BigUint, prime: Prime, cap: u32) -> u32 {
     let mut q: Option<BigUint> = None;
     loop {
         let cur = q.as_ref().unwrap_or(x);
-        let r = (cur % prime.pk).to_u64().expect("remainder below a u64 modulus");
+        let r = rem_word(cur, prime.pk);
         if r != 0 {
             let mut r = r;
             while e < cap && r % u64::from(prime.p) == 0 {

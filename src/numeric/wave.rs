@@ -93,13 +93,14 @@ use crate::error::{Error, Result};
 use petviashvili::Settings;
 use spectral::{Spectral, even_at, sinc};
 
-/// The largest `|r|` on the outer delay of the domain, relative to the peak, that is accepted
-/// as a truncated tail.
+/// The largest `r`, relative to its peak, accepted one delay inside the edges of the domain
+/// (estimated as in [`Discretization::domain_tail`]).
 pub const DOMAIN_TAIL: f64 = 1e-18;
 
-/// The largest sum of `|coefficients|` of `r^n` over the top third of the resolved
-/// wavenumbers, relative to `max r^n`, that is accepted as a resolved spectrum.
-pub const SPECTRAL_TAIL: f64 = 1e-15;
+/// The largest coefficient of `r^n` in the top third of the wavenumbers, relative to
+/// `max r^n`, accepted as a resolved spectrum. Round-off puts the coefficients near
+/// `1e-16 / sqrt(N)`.
+pub const SPECTRAL_TAIL: f64 = 1e-16;
 
 /// Domain enlargements and spacing halvings allowed before giving up.
 const MAX_REGRIDS: usize = 4;
@@ -178,9 +179,11 @@ pub struct Virial {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Discretization {
     pub grid: Grid,
-    /// Largest `|r|` within one delay of the domain's edges, relative to `max r`.
+    /// An upper bound on `r` one delay inside the domain's edges, relative to `max r`,
+    /// extrapolated from where `r` is still far above round-off (`ln r` is concave, so its
+    /// secants bound it).
     pub domain_tail: f64,
-    /// Sum of `|coefficients|` of `r^n` over the top third of the wavenumbers, relative to
+    /// The largest coefficient of `r^n` in the top third of the wavenumbers, relative to
     /// `max r^n`.
     pub spectral_tail: f64,
     /// Enlargements and refinements made after the first solve.
@@ -301,17 +304,37 @@ fn validate(n: f64, options: &Options) -> Result<()> {
     Ok(())
 }
 
+/// Where `r` has fallen to this fraction of its peak it is still far above round-off, so its
+/// logarithm and slope there are accurate.
+const TAIL_ANCHOR: f64 = 1e-10;
+
+/// An upper bound on `r` one delay inside the domain's edge, relative to its peak.
+///
+/// The grid values there are FFT round-off (about `1e-16` of the peak), so the tail is
+/// extrapolated instead: `ln r` is concave (a Gaussian core, then `-A n^|t|`), so it lies below
+/// any of its secants extended outwards, here the secant over the last delay before `r`
+/// falls below [`TAIL_ANCHOR`] of the peak.
 fn domain_tail(grid: &Grid, r: &[f64]) -> f64 {
-    let edge = 2 * grid.per_half_delay;
-    let outer = r.len().saturating_sub(edge + 1);
-    r[outer..].iter().fold(0.0_f64, |m, x| m.max(x.abs())) / r[0]
+    let delay = 2 * grid.per_half_delay;
+    let edge = grid.length / 2.0 - 1.0;
+    let anchor = r.iter().position(|&x| x < TAIL_ANCHOR * r[0]);
+    let Some(anchor) = anchor.filter(|&j| j > delay && grid.time(j - 1) < edge) else {
+        let outer = r.len().saturating_sub(delay + 1);
+        return r[outer..].iter().fold(0.0_f64, |m, x| m.max(x.abs())) / r[0];
+    };
+    let (inner, outer) = (anchor - 1 - delay, anchor - 1);
+    let slope = (r[outer] / r[inner]).ln() / (grid.time(outer) - grid.time(inner));
+    ((r[outer] / r[0]).ln() + slope * (edge - grid.time(outer))).exp()
 }
 
+/// The largest coefficient of `r^n` in the top third of the wavenumbers, relative to
+/// `max r^n`. The spectrum decays exponentially, so everything beyond the grid's Nyquist
+/// wavenumber (what aliasing folds back) is far smaller still.
 fn spectral_tail(spectral: &mut Spectral, r: &[f64], n: f64) -> f64 {
     let force: Vec<f64> = r.iter().map(|x| x.max(0.0).powf(n)).collect();
     let a = spectral.cosine_coefficients(&force);
     let top = 2 * a.len() / 3;
-    a[top..].iter().map(|c| c.abs()).sum::<f64>() / force[0]
+    a[top..].iter().fold(0.0_f64, |m, c| m.max(c.abs())) / force[0]
 }
 
 /// The same domain with half the spacing, `r` carried over by its Fourier series.

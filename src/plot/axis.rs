@@ -81,8 +81,12 @@ fn fit_explicit(scale: Scale, name: &str, (a, b): (f64, f64), target: usize) -> 
         )));
     }
     Ok(match scale {
-        Scale::Linear => linear(low, high, target),
-        Scale::Log10 => log(low, high, target),
+        Scale::Linear => linear(
+            low,
+            high,
+            nice_step(high - low, target).unwrap_or(high - low),
+        ),
+        Scale::Log10 => log(low, high, decade_step(low, high, target), target),
     })
 }
 
@@ -93,13 +97,12 @@ fn fit_auto(scale: Scale, (mut low, mut high): (f64, f64), target: usize) -> Fit
                 let pad = if low == 0.0 { 1.0 } else { 0.1 * low.abs() };
                 (low, high) = (low - pad, high + pad);
             }
-            if let Some(step) = nice_step(high - low, target) {
-                let (l, h) = ((low / step).floor() * step, (high / step).ceil() * step);
-                if (h - l).is_finite() {
-                    (low, high) = (l, h);
-                }
+            let step = nice_step(high - low, target).unwrap_or(high - low);
+            let (l, h) = round_out(low, high, linear_minor(step));
+            if (h - l).is_finite() {
+                (low, high) = (l, h);
             }
-            linear(low, high, target)
+            linear(low, high, step)
         }
         Scale::Log10 => {
             (low, high) = (low.floor(), high.ceil());
@@ -107,12 +110,33 @@ fn fit_auto(scale: Scale, (mut low, mut high): (f64, f64), target: usize) -> Fit
                 (low, high) = (low - 1.0, high + 1.0);
             }
             let s = decade_step(low, high, target);
-            log(
-                (low / s).floor() * s,
-                (high / s).ceil() * s,
-                target,
-            )
+            let (low, high) = round_out(low, high, log_minor(s));
+            log(low, high, s, target)
         }
+    }
+}
+
+/// The frame ends on a minor tick: tighter than rounding to labelled ticks, which can waste
+/// most of a step, yet still a tick mark in each corner.
+fn round_out(low: f64, high: f64, minor: f64) -> (f64, f64) {
+    ((low / minor).floor() * minor, (high / minor).ceil() * minor)
+}
+
+fn linear_minor(step: f64) -> f64 {
+    if is_mantissa(step, 2.0) {
+        step / 4.0
+    } else {
+        step / 5.0
+    }
+}
+
+/// Minor tick spacing in decades between labelled decades `s` apart; single decades get the
+/// 2..9 ticks instead, drawn separately.
+fn log_minor(s: f64) -> f64 {
+    match s {
+        1.0 => 1.0,
+        s if s % 5.0 == 0.0 => s / 5.0,
+        s => s / 2.0,
     }
 }
 
@@ -141,18 +165,24 @@ fn multiples(low: f64, high: f64, step: f64) -> impl Iterator<Item = f64> {
     (0..count).map(move |i| (first + i as f64) * step)
 }
 
-fn linear(low: f64, high: f64, target: usize) -> Fitted {
-    let Some(step) = nice_step(high - low, target) else {
-        return Fitted { low, high, major: Vec::new(), minor: Vec::new() };
-    };
+fn linear(low: f64, high: f64, step: f64) -> Fitted {
     let at: Vec<f64> = multiples(low, high, step).collect();
     let labels = linear_labels(&at, step);
-    let minor_step = if is_mantissa(step, 2.0) { step / 4.0 } else { step / 5.0 };
+    let minor_step = linear_minor(step);
     let minor = multiples(low, high, minor_step)
         .filter(|m| at.iter().all(|t| (m - t).abs() > minor_step / 2.0))
         .collect();
-    let major = at.into_iter().zip(labels).map(|(at, label)| Tick { at, label }).collect();
-    Fitted { low, high, major, minor }
+    let major = at
+        .into_iter()
+        .zip(labels)
+        .map(|(at, label)| Tick { at, label })
+        .collect();
+    Fitted {
+        low,
+        high,
+        major,
+        minor,
+    }
 }
 
 fn is_mantissa(step: f64, m: f64) -> bool {
@@ -169,13 +199,17 @@ fn linear_labels(at: &[f64], step: f64) -> Vec<String> {
     let scientific = largest >= 1e5 || (largest > 0.0 && largest < 1e-3);
     at.iter()
         .map(|&t| {
-            if t.abs() < step * 1e-6 {
+            if scientific && t.abs() < step * 1e-6 {
                 "0".to_string()
             } else if scientific {
+                // Rounded to the step's last digit, then printed without trailing zeros.
                 let digits = (t.abs().log10().floor() as i32 - step_exp).max(0) as usize + extra;
-                format!("{:.*e}", digits.min(15), t)
+                let rounded: f64 = format!("{:.*e}", digits.min(15), t).parse().unwrap_or(t);
+                format!("{rounded:e}")
             } else {
                 let decimals = (-step_exp).max(0) as usize + extra;
+                // `+ 0.0` turns the -0 of a tick just below zero into 0.
+                let t = if t.abs() < step * 1e-6 { 0.0 } else { t + 0.0 };
                 format!("{:.*}", decimals.min(15), t)
             }
         })
@@ -184,14 +218,16 @@ fn linear_labels(at: &[f64], step: f64) -> Vec<String> {
 
 /// The step, in decades, between labelled ticks of a log axis.
 fn decade_step(low: f64, high: f64, target: usize) -> f64 {
-    [1.0, 2.0, 5.0, 10.0, 20.0, 25.0, 50.0, 100.0, 200.0, 250.0, 500.0]
-        .into_iter()
-        .find(|&s| multiples(low, high, s).count() <= target.max(2))
-        .unwrap_or(1000.0)
+    [
+        1.0, 2.0, 5.0, 10.0, 20.0, 25.0, 50.0, 100.0, 200.0, 250.0, 500.0,
+    ]
+    .into_iter()
+    .find(|&s| multiples(low, high, s).count() <= target + 1)
+    .unwrap_or(1000.0)
 }
 
-fn log(low: f64, high: f64, target: usize) -> Fitted {
-    let s = decade_step(low, high, target);
+/// Labelled ticks every `s` decades; `target` is for the fallback inside a single decade.
+fn log(low: f64, high: f64, s: f64, target: usize) -> Fitted {
     let decades: Vec<f64> = multiples(low, high, s).collect();
     if decades.len() < 2 {
         return within_a_decade(low, high, target);
@@ -221,18 +257,23 @@ fn log(low: f64, high: f64, target: usize) -> Fitted {
             Vec::new()
         }
     } else {
-        let minor_step = if s % 5.0 == 0.0 { s / 5.0 } else { s / 2.0 };
-        multiples(low, high, minor_step)
+        multiples(low, high, log_minor(s))
             .filter(|t| (t / s).fract().abs() > 1e-9)
             .collect()
     };
-    Fitted { low, high, major, minor }
+    Fitted {
+        low,
+        high,
+        major,
+        minor,
+    }
 }
 
 /// A log axis too short to hold two powers of ten: linear ticks of the values themselves,
 /// placed logarithmically.
 fn within_a_decade(low: f64, high: f64, target: usize) -> Fitted {
-    let values = linear(10f64.powf(low), 10f64.powf(high), target);
+    let (a, b) = (10f64.powf(low), 10f64.powf(high));
+    let values = linear(a, b, nice_step(b - a, target).unwrap_or(b - a));
     // Ticks computed from 10^low may land a rounding error outside [low, high].
     let on_axis = |t: f64| {
         to_axis_units(Scale::Log10, t)
@@ -242,10 +283,20 @@ fn within_a_decade(low: f64, high: f64, target: usize) -> Fitted {
     let major = values
         .major
         .into_iter()
-        .filter_map(|tick| on_axis(tick.at).map(|at| Tick { at, label: tick.label }))
+        .filter_map(|tick| {
+            on_axis(tick.at).map(|at| Tick {
+                at,
+                label: tick.label,
+            })
+        })
         .collect();
     let minor = values.minor.into_iter().filter_map(on_axis).collect();
-    Fitted { low, high, major, minor }
+    Fitted {
+        low,
+        high,
+        major,
+        minor,
+    }
 }
 
 #[cfg(test)]
@@ -267,7 +318,10 @@ mod tests {
     #[test]
     fn linear_labels_show_enough_digits() {
         let f = fit(&Axis::linear("v").range(-0.08, 0.02), "y", (0.0, 0.0), 6).unwrap();
-        assert_eq!(labels(&f), ["-0.08", "-0.06", "-0.04", "-0.02", "0", "0.02"]);
+        assert_eq!(
+            labels(&f),
+            ["-0.08", "-0.06", "-0.04", "-0.02", "0.00", "0.02"]
+        );
         let f = fit(&Axis::linear("v").range(0.0, 1e6), "y", (0.0, 0.0), 5).unwrap();
         assert_eq!(labels(&f), ["0", "2e5", "4e5", "6e5", "8e5", "1e6"]);
     }
@@ -276,7 +330,12 @@ mod tests {
     fn log_axis_over_300_decades() {
         let f = fit(&Axis::log10("|v|"), "y", (-300.0, 0.0), 7).unwrap();
         assert_eq!((f.low, f.high), (-300.0, 0.0));
-        assert_eq!(labels(&f), ["1e-300", "1e-250", "1e-200", "1e-150", "1e-100", "1e-50", "1"]);
+        assert_eq!(
+            labels(&f),
+            [
+                "1e-300", "1e-250", "1e-200", "1e-150", "1e-100", "1e-50", "1"
+            ]
+        );
         assert_eq!(f.minor.len(), 6 * 4);
     }
 
@@ -291,7 +350,10 @@ mod tests {
     #[test]
     fn log_axis_inside_one_decade_gets_linear_labels() {
         let f = fit(&Axis::log10("|v|").range(0.3, 0.9), "y", (0.0, 0.0), 7).unwrap();
-        assert_eq!(labels(&f), ["0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"]);
+        assert_eq!(
+            labels(&f),
+            ["0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"]
+        );
         assert!(f.major.iter().all(|t| (f.low..=f.high).contains(&t.at)));
     }
 

@@ -86,11 +86,19 @@ pub struct Axis {
 
 impl Axis {
     pub fn linear(label: impl Into<String>) -> Self {
-        Axis { label: label.into(), scale: Scale::Linear, range: None }
+        Axis {
+            label: label.into(),
+            scale: Scale::Linear,
+            range: None,
+        }
     }
 
     pub fn log10(label: impl Into<String>) -> Self {
-        Axis { label: label.into(), scale: Scale::Log10, range: None }
+        Axis {
+            label: label.into(),
+            scale: Scale::Log10,
+            range: None,
+        }
     }
 
     pub fn range(mut self, low: f64, high: f64) -> Self {
@@ -132,11 +140,21 @@ pub struct Series {
 
 impl Series {
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>, color: Color) -> Self {
-        Series { label: label.into(), points, style: Style::Line, color }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Line,
+            color,
+        }
     }
 
     pub fn dashed(label: impl Into<String>, points: Vec<(f64, f64)>, color: Color) -> Self {
-        Series { label: label.into(), points, style: Style::Dashed, color }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Dashed,
+            color,
+        }
     }
 
     pub fn markers(
@@ -145,7 +163,12 @@ impl Series {
         marker: Marker,
         color: Color,
     ) -> Self {
-        Series { label: label.into(), points, style: Style::Markers(marker), color }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Markers(marker),
+            color,
+        }
     }
 }
 
@@ -227,11 +250,19 @@ pub struct ReferenceLine {
 
 impl ReferenceLine {
     pub fn horizontal(y: f64, label: impl Into<String>) -> Self {
-        ReferenceLine { orientation: Orientation::Horizontal, value: y, label: label.into() }
+        ReferenceLine {
+            orientation: Orientation::Horizontal,
+            value: y,
+            label: label.into(),
+        }
     }
 
     pub fn vertical(x: f64, label: impl Into<String>) -> Self {
-        ReferenceLine { orientation: Orientation::Vertical, value: x, label: label.into() }
+        ReferenceLine {
+            orientation: Orientation::Vertical,
+            value: x,
+            label: label.into(),
+        }
     }
 }
 
@@ -252,6 +283,10 @@ pub struct Annotation {
 
 impl Annotation {
     pub fn new(x: f64, y: f64, text: impl Into<String>) -> Self {
-        Annotation { x, y, text: text.into() }
+        Annotation {
+            x,
+            y,
+            text: text.into(),
+        }
     }
 }

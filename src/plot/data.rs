@@ -57,13 +57,20 @@ pub(super) struct Prepared {
 /// `x_ticks` and `y_ticks` are roughly how many labelled ticks fit along each axis.
 pub(super) fn prepare(chart: &Chart, x_ticks: usize, y_ticks: usize) -> Result<Prepared> {
     if chart.series.is_empty() {
-        return Err(Error::InvalidInput("the chart has no series to plot.".into()));
+        return Err(Error::InvalidInput(
+            "the chart has no series to plot.".into(),
+        ));
     }
     let (xs, ys) = (chart.x.scale, chart.y.scale);
     let mut dropped = Vec::new();
     let mut series = Vec::with_capacity(chart.series.len());
     // Every series contributes a shown point or is an error, so this ends finite.
-    let mut extent = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut extent = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
     for (i, s) in chart.series.iter().enumerate() {
         let mut counts = [0usize; 3];
         let converted: Vec<_> = s
@@ -84,16 +91,31 @@ pub(super) fn prepare(chart: &Chart, x_ticks: usize, y_ticks: usize) -> Result<P
             })
             .collect();
         if converted.iter().all(Option::is_none) {
-            return Err(Error::InvalidInput(nothing_to_show(i, &s.label, s.points.len(), xs, ys)));
+            return Err(Error::InvalidInput(nothing_to_show(
+                i,
+                &s.label,
+                s.points.len(),
+                xs,
+                ys,
+            )));
         }
         for &(u, v) in converted.iter().flatten() {
             let [a, b, c, d] = extent;
             extent = [a.min(u), b.max(u), c.min(v), d.max(v)];
         }
-        let reasons = [DropReason::NotFinite, DropReason::NotPositiveX, DropReason::NotPositiveY];
+        let reasons = [
+            DropReason::NotFinite,
+            DropReason::NotPositiveX,
+            DropReason::NotPositiveY,
+        ];
         for (count, reason) in counts.into_iter().zip(reasons) {
             if count > 0 {
-                dropped.push(Dropped { series: i, label: s.label.clone(), count, reason });
+                dropped.push(Dropped {
+                    series: i,
+                    label: s.label.clone(),
+                    count,
+                    reason,
+                });
             }
         }
         series.push(converted);
@@ -103,8 +125,16 @@ pub(super) fn prepare(chart: &Chart, x_ticks: usize, y_ticks: usize) -> Result<P
         x: axis::fit(&chart.x, "x", (x0, x1), x_ticks)?,
         y: axis::fit(&chart.y, "y", (y0, y1), y_ticks)?,
         series,
-        references: chart.reference_lines.iter().map(|r| reference(chart, r)).collect::<Result<_>>()?,
-        annotations: chart.annotations.iter().map(|a| annotation(chart, a)).collect::<Result<_>>()?,
+        references: chart
+            .reference_lines
+            .iter()
+            .map(|r| reference(chart, r))
+            .collect::<Result<_>>()?,
+        annotations: chart
+            .annotations
+            .iter()
+            .map(|a| annotation(chart, a))
+            .collect::<Result<_>>()?,
         dropped,
     })
 }

@@ -120,14 +120,28 @@ pub(super) fn dashes(run: &[Point], on: f64, off: f64) -> Vec<Vec<Point>> {
 mod tests {
     use super::*;
 
-    const FRAME: Rect = Rect { x0: 0.0, y0: 0.0, x1: 10.0, y1: 10.0 };
+    const FRAME: Rect = Rect {
+        x0: 0.0,
+        y0: 0.0,
+        x1: 10.0,
+        y1: 10.0,
+    };
 
     #[test]
     fn clipping_keeps_inside_and_cuts_at_the_frame() {
-        assert_eq!(FRAME.clip((1.0, 1.0), (2.0, 3.0)), Some(((1.0, 1.0), (2.0, 3.0))));
-        assert_eq!(FRAME.clip((-5.0, 5.0), (15.0, 5.0)), Some(((0.0, 5.0), (10.0, 5.0))));
+        assert_eq!(
+            FRAME.clip((1.0, 1.0), (2.0, 3.0)),
+            Some(((1.0, 1.0), (2.0, 3.0)))
+        );
+        assert_eq!(
+            FRAME.clip((-5.0, 5.0), (15.0, 5.0)),
+            Some(((0.0, 5.0), (10.0, 5.0)))
+        );
         assert_eq!(FRAME.clip((-5.0, -5.0), (-1.0, 20.0)), None);
-        assert_eq!(FRAME.clip((1e12, 5.0), (5.0, 5.0)), Some(((10.0, 5.0), (5.0, 5.0))));
+        assert_eq!(
+            FRAME.clip((1e12, 5.0), (5.0, 5.0)),
+            Some(((10.0, 5.0), (5.0, 5.0)))
+        );
     }
 
     #[test]
@@ -150,7 +164,10 @@ mod tests {
                 vec![(4.0, 4.0), (5.0, 5.0)],
             ]
         );
-        assert_eq!(FRAME.clip_polyline(&[Some((1.0, 1.0))]), vec![vec![(1.0, 1.0); 2]]);
+        assert_eq!(
+            FRAME.clip_polyline(&[Some((1.0, 1.0))]),
+            vec![vec![(1.0, 1.0); 2]]
+        );
     }
 
     #[test]
@@ -159,7 +176,10 @@ mod tests {
         let d = dashes(&run, 4.0, 2.0);
         assert_eq!(
             d,
-            vec![vec![(0.0, 0.0), (3.0, 0.0), (4.0, 0.0)], vec![(6.0, 0.0), (10.0, 0.0)]]
+            vec![
+                vec![(0.0, 0.0), (3.0, 0.0), (4.0, 0.0)],
+                vec![(6.0, 0.0), (10.0, 0.0)]
+            ]
         );
     }
 }

@@ -36,7 +36,11 @@ pub(super) fn polyline<DB: DrawingBackend>(
     let mut pixels: Vec<(i32, i32)> = points.iter().map(|&p| pixel(p)).collect();
     pixels.dedup();
     if let [only] = pixels[..] {
-        area.draw(&Circle::new(only, width.div_ceil(2) as i32, stroke(color, 1).filled()))?;
+        area.draw(&Circle::new(
+            only,
+            width.div_ceil(2) as i32,
+            stroke(color, 1).filled(),
+        ))?;
     } else if pixels.len() > 1 {
         area.draw(&PathElement::new(pixels, stroke(color, width)))?;
     }
@@ -72,25 +76,39 @@ pub(super) fn marker<DB: DrawingBackend>(
     let at = pixel((x, y));
     let arms = |reach: &[(f64, f64)]| -> Result<(), DrawError> {
         for &(dx, dy) in reach {
-            polyline(area, &[(x - dx, y - dy), (x + dx, y + dy)], color, m.marker_width)?;
+            polyline(
+                area,
+                &[(x - dx, y - dy), (x + dx, y + dy)],
+                color,
+                m.marker_width,
+            )?;
         }
         Ok(())
     };
     let diagonal = r * std::f64::consts::FRAC_1_SQRT_2;
     match marker {
-        Marker::Circle => {
-            area.draw(&Circle::new(at, r.round() as i32, stroke(color, m.marker_width)))?
-        }
-        Marker::FilledCircle => {
-            area.draw(&Circle::new(at, r.round() as i32, stroke(color, 1).filled()))?
-        }
+        Marker::Circle => area.draw(&Circle::new(
+            at,
+            r.round() as i32,
+            stroke(color, m.marker_width),
+        ))?,
+        Marker::FilledCircle => area.draw(&Circle::new(
+            at,
+            r.round() as i32,
+            stroke(color, 1).filled(),
+        ))?,
         Marker::Square => {
             let d = (r * 0.85).round() as i32;
             let corners = [(at.0 - d, at.1 - d), (at.0 + d, at.1 + d)];
             area.draw(&Rectangle::new(corners, stroke(color, m.marker_width)))?
         }
         Marker::Cross => arms(&[(diagonal, diagonal), (diagonal, -diagonal)])?,
-        Marker::Star => arms(&[(r, 0.0), (0.0, r), (diagonal, diagonal), (diagonal, -diagonal)])?,
+        Marker::Star => arms(&[
+            (r, 0.0),
+            (0.0, r),
+            (diagonal, diagonal),
+            (diagonal, -diagonal),
+        ])?,
     }
     Ok(())
 }

@@ -89,11 +89,14 @@ pub fn half_length_for(n: f64) -> f64 {
 /// Nodes per half delay for exponent `n`.
 pub fn per_half_delay_for(n: f64) -> usize {
     let e = e_squared(n).sqrt();
-    // The Gaussian core's spectrum exp(-k^2/(24 e^2)) falls to 1e-20 at k = 33 e; the
-    // super-exponential tails make the wave analytic in a strip of width about
-    // pi/(2 ln n), whose spectrum exp(-k pi/(2 ln n)) falls to 1e-20 at k = 29 ln n.
-    let k = (33.0 * e).max(29.0 * n.ln());
-    let m = (k / (2.0 * std::f64::consts::PI)).ceil() as usize;
+    // Where the spectrum of r^n falls below 1e-16 of the peak of r^n, measured on fine grids
+    // for n from 1.01 to 20: k = 28 e near n = 1 (the Gaussian core's spectrum
+    // exp(-k^2/(24 e^2))), then 36 ln n up to n = 2.5, then about 14 n (the super-exponential
+    // tails). The estimate below is within 10% of those or above them.
+    let resolved = (30.0 * e).max(37.0 * n.ln()).max(14.0 * n - 5.0);
+    // The solver checks the top third of the wavenumbers (SPECTRAL_TAIL), so the Nyquist
+    // wavenumber 2 pi m should be 1.5 times that, with 10% to spare.
+    let m = (1.65 * resolved / (2.0 * std::f64::consts::PI)).ceil() as usize;
     // At least eight nodes per delay so the tabulated profile is smooth to the eye, which
     // the accuracy alone does not need near n = 1.
     m.max(4)

@@ -60,6 +60,7 @@ pub(super) fn iterate(
         spectral.hat_of_power(&r, n, &mut image);
         iterations += 1;
         let residual = relative_difference(&r, &image);
+        if std::env::var("WAVE_TRACE").is_ok() { eprintln!("it {iterations} res {residual:.3e}"); }
         if !residual.is_finite() {
             return Err(Error::Numeric(format!(
                 "the Petviashvili iteration for n = {n} produced a non-finite iterate"

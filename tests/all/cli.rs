@@ -1,0 +1,137 @@
+//! The binary as a user runs it: outputs, exit codes, one-line errors, atomic files.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn solitary(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_solitary")).args(args).output().expect("run solitary")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("solitary-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn bad_input_is_one_line_on_stderr_with_exit_2() {
+    let cases: &[&[&str]] = &[
+        &["coeffs", "--order", "abc"],
+        &["coeffs", "--order", "-3"],
+        &["coeffs", "--order", "2.5"],
+        &["coeffs", "--format", "xml"],
+        &["coeffs", "--param", "cubic"],
+        &["coeffs", "--order", "100000"],
+        &["latex", "--order", "x"],
+        &["verify", "--param", "nope"],
+        &["no-such-command"],
+    ];
+    for args in cases {
+        let o = solitary(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("solitary: "), "{args:?}: {err}");
+        assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+    }
+}
+
+#[test]
+fn a_huge_order_states_its_cost() {
+    let o = solitary(&["coeffs", "--order", "400"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+}
+
+#[test]
+fn unwritable_output_leaves_nothing_behind() {
+    let dir = scratch("unwritable");
+    let target = dir.join("missing-dir").join("v.json");
+    let o = solitary(&["coeffs", "--order", "3", "--format", "json", "--out", target.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!target.exists());
+    // A failed write over an existing file keeps the old contents (the target is a directory).
+    let as_dir = dir.join("occupied");
+    std::fs::create_dir(&as_dir).unwrap();
+    let o = solitary(&["coeffs", "--out", as_dir.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(std::fs::read_dir(&dir).unwrap().all(|e| !e.unwrap().file_name().to_string_lossy().ends_with(".tmp")));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn json_goes_to_stdout_and_to_a_file_identically() {
+    let dir = scratch("json");
+    let file = dir.join("c.json");
+    let to_stdout = solitary(&["coeffs", "--order", "4", "--format", "json"]);
+    assert!(to_stdout.status.success());
+    let to_file = solitary(&["coeffs", "--order", "4", "--format", "json", "--out", file.to_str().unwrap()]);
+    assert!(to_file.status.success() && to_file.stdout.is_empty());
+    assert_eq!(std::fs::read(&file).unwrap(), to_stdout.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&to_stdout.stdout).unwrap();
+    assert_eq!(v["V"][3]["coefficients"][10], "-1536/48125");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn check_paper_passes() {
+    let o = solitary(&["check-paper"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("every printed value matches"));
+    assert!(!out.contains(" NO"));
+}
+
+#[test]
+fn verify_passes_both_checks() {
+    let o = solitary(&["verify", "--order", "3", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["passed"], true);
+    assert_eq!(v["exact"]["first_nonzero"], 11);
+    for check in v["numeric"].as_array().unwrap() {
+        let slope = check["fitted_slope"].as_f64().unwrap();
+        let expected = check["expected_slope"].as_f64().unwrap();
+        assert!((slope - expected).abs() < 0.1, "{check}");
+    }
+}
+
+#[test]
+fn every_format_prints_v2() {
+    for (format, needle) in [
+        ("text", "V2 = -1/20 + 12/5*tau^2 - 12/5*tau^4"),
+        ("sympy", "V2 = -Rational(1, 20) + Rational(12, 5)*tau**2 - Rational(12, 5)*tau**4"),
+        ("mathematica", "V2 = -1/20 + 12/5 tau^2 - 12/5 tau^4;"),
+        ("symbolica", "e^2*(-1/20+12/5*tau^2-12/5*tau^4)"),
+        ("latex", r"V_{2} &= -\frac{1}{20} + \frac{12}{5}\tau^{2} - \frac{12}{5}\tau^{4}"),
+    ] {
+        let o = solitary(&["coeffs", "--order", "2", "--format", format]);
+        assert!(o.status.success());
+        let out = String::from_utf8_lossy(&o.stdout);
+        assert!(out.contains(needle), "{format}: {out}");
+    }
+}
+
+#[test]
+fn the_latex_document_compiles_with_pdflatex() {
+    let dir = scratch("latex");
+    let tex = dir.join("series.tex");
+    let o = solitary(&["latex", "--order", "30", "--out", tex.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let run = Command::new("pdflatex")
+        .args(["-interaction=nonstopmode", "-halt-on-error", "series.tex"])
+        .current_dir(&dir)
+        .output()
+        .expect("pdflatex must be installed (Debian: texlive-latex-base); .ci/run installs it");
+    let log = std::fs::read_to_string(dir.join("series.log")).unwrap_or_default();
+    assert!(run.status.success(), "pdflatex failed:\n{log}");
+    assert!(std::fs::metadata(dir.join("series.pdf")).unwrap().len() > 10_000);
+    assert!(!log.contains("Overfull \\hbox"), "overfull lines in the document");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,51 @@
+//! The committed coefficient files in `derivations/coefficients/` are regenerated and compared
+//! byte for byte. To refresh them after an intended change, run the commands in
+//! `derivations/coefficients/README.md`.
+
+use solitary::coefficients::compute;
+use solitary::export::{Format, JsonCoefficients, document, latex_document};
+use solitary::param::Parameterization;
+
+const GOLDEN_ORDER: usize = 20;
+
+fn golden(name: &str) -> String {
+    let path = format!("{}/derivations/coefficients/{name}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn golden_files_are_reproduced() {
+    for param in Parameterization::ALL {
+        let c = compute(param, GOLDEN_ORDER, |_, _| {}).unwrap();
+        let json = document(&c, Format::Json);
+        assert!(json == golden(&format!("{}.json", param.name())), "{}.json differs", param.name());
+        if param == Parameterization::Paper {
+            assert!(latex_document(&c) == golden("paper.tex"), "paper.tex differs");
+        }
+    }
+}
+
+#[test]
+fn golden_json_follows_the_fixed_layout() {
+    let parsed: JsonCoefficients = serde_json::from_str(&golden("paper.json")).unwrap();
+    assert_eq!(parsed.parameterization, "paper");
+    assert_eq!(parsed.n_of_e, "(1+e^2)/(1-e^2)");
+    assert_eq!(parsed.w0, ["1/2", "0", "-6"]);
+    assert_eq!(parsed.v.len(), GOLDEN_ORDER);
+    for (i, term) in parsed.v.iter().enumerate() {
+        assert_eq!(term.k, i + 1);
+        assert_eq!(term.name, format!("V{}", 2 * i + 2));
+        // Every power from tau^0 to the degree 2k+2, zeros included.
+        assert_eq!(term.coefficients.len(), 2 * term.k + 3);
+        for (j, s) in term.coefficients.iter().enumerate() {
+            if j % 2 == 1 {
+                assert_eq!(s, "0");
+            }
+            let (p, q) = s.split_once('/').unwrap_or((s, "1"));
+            let (p, q): (num_bigint::BigInt, num_bigint::BigInt) = (p.parse().unwrap(), q.parse().unwrap());
+            assert!(q > 0.into() && num_integer::Integer::gcd(&p, &q) == 1.into(), "{s}");
+            assert!(!s.ends_with("/1"), "{s}");
+        }
+    }
+    assert_eq!(parsed.v[0].coefficients, ["-1/20", "0", "12/5", "0", "-12/5"]);
+}

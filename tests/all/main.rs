@@ -1,0 +1,6 @@
+//! Integration tests, one binary with a module per concern.
+
+mod cli;
+mod engine;
+mod golden;
+mod paper;

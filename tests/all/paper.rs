@@ -1,0 +1,37 @@
+//! `check-paper`'s comparison logic: it passes on the real coefficients and fails when they
+//! are wrong.
+
+use solitary::coefficients::compute;
+use solitary::exact::rat;
+use solitary::paper::{PRINTED, Printed, check_paper};
+use solitary::param::Parameterization;
+use solitary::poly::Poly;
+
+#[test]
+fn every_printed_value_matches() {
+    let printed = Printed::parse(PRINTED).unwrap();
+    let c = compute(Parameterization::Paper, printed.max_order(), |_, _| {}).unwrap();
+    let check = check_paper(&printed, &c).unwrap();
+    assert!(check.passed());
+    let rows: usize = check.tables.iter().map(|t| t.rows.len()).sum();
+    assert!(rows > 40, "{rows} values compared");
+}
+
+#[test]
+fn a_wrong_coefficient_is_caught() {
+    let printed = Printed::parse(PRINTED).unwrap();
+    let mut c = compute(Parameterization::Paper, printed.max_order(), |_, _| {}).unwrap();
+    c.v[3] = &c.v[3] + &Poly::monomial(rat(1, 48125), 10);
+    let check = check_paper(&printed, &c).unwrap();
+    assert!(!check.passed());
+    let bad: Vec<_> = check.tables.iter().flat_map(|t| t.rows.iter().filter(|r| !r.matches).map(move |r| (t.title.clone(), r.item.clone()))).collect();
+    // The V8 leading coefficient -1536/48125 becomes -1535/48125: one value, sign unchanged.
+    assert_eq!(bad, [("V8".to_string(), "tau^10".to_string())]);
+}
+
+#[test]
+fn the_wrong_parameterisation_is_refused() {
+    let printed = Printed::parse(PRINTED).unwrap();
+    let c = compute(Parameterization::Linear, 4, |_, _| {}).unwrap();
+    assert!(check_paper(&printed, &c).is_err());
+}

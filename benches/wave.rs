@@ -3,7 +3,7 @@
 //! Each case is solved repeatedly (at least 5 times and for at least half a second) after one
 //! warm-up solve; the median and the minimum wall time are printed with the iterations, the
 //! grid and the residuals of the last solve. The plain (unaccelerated) iteration is timed
-//! too, to show what Anderson mixing buys.
+//! too, to show what Anderson mixing buys. A second table lists what the solves found.
 
 use std::time::{Duration, Instant};
 
@@ -19,6 +19,7 @@ fn main() {
         acceleration: Acceleration::Plain,
         ..Options::default()
     };
+    let mut waves = Vec::new();
     for (n, options) in [
         (1.5, &anderson),
         (1.01, &anderson),
@@ -27,13 +28,34 @@ fn main() {
         (1.5, &plain),
         (1.01, &plain),
     ] {
-        if let Err(e) = bench(n, options) {
-            println!("{n:>5} failed: {e}");
+        match bench(n, options) {
+            Ok(wave) if options == &anderson => waves.push(wave),
+            Ok(_) => {}
+            Err(e) => println!("{n:>5} failed: {e}"),
         }
+    }
+    println!(
+        "\n{:>5} {:>18} {:>18} {:>18} {:>18} {:>18} {:>9} {:>8} {:>7}",
+        "n", "peak v", "peak R", "momentum", "kinetic", "potential", "virial", "h", "L"
+    );
+    for w in &waves {
+        let grid = w.discretization().grid;
+        println!(
+            "{:>5} {:>18.15} {:>18.15} {:>18.15} {:>18.15} {:>18.15} {:>9.1e} {:>8.5} {:>7.2}",
+            w.n(),
+            w.peak_velocity(),
+            w.peak_compression(),
+            w.momentum(),
+            w.kinetic_energy(),
+            w.potential_energy(),
+            w.virial().relative_error,
+            grid.spacing,
+            grid.length,
+        );
     }
 }
 
-fn bench(n: f64, options: &Options) -> solitary::error::Result<()> {
+fn bench(n: f64, options: &Options) -> solitary::error::Result<wave::Wave> {
     let mut wave = wave::solve_with(n, options)?;
     let mut times = Vec::new();
     let started = Instant::now();
@@ -56,5 +78,5 @@ fn bench(n: f64, options: &Options) -> solitary::error::Result<()> {
         wave.residual().fixed_point,
         wave.residual().equation,
     );
-    Ok(())
+    Ok(wave)
 }

@@ -23,6 +23,16 @@ pub enum Command {
     CheckPaper(CheckPaperArgs),
     /// Write a standalone LaTeX document with the series.
     Latex(LatexArgs),
+    /// Evaluate the truncated asymptotic velocity v(t) (and optionally R(t), R(t)^n).
+    Eval(EvalArgs),
+    /// Compute the exact travelling wave from the advance-delay equation (no asymptotics).
+    Wave(WaveArgs),
+    /// Simulate the chain struck at one end (paper Sec. III).
+    Simulate(SimulateArgs),
+    /// Tabulate the truncated series and Nesterenko's approximation against the exact wave and the simulation.
+    Validate(ValidateArgs),
+    /// The leading edge of the wave: ln(-ln(C2 v)) against the predicted slope -ln n (Sec. IV).
+    Tail(TailArgs),
 }
 
 #[derive(Args)]
@@ -81,4 +91,141 @@ fn parse_param(s: &str) -> Result<Parameterization, String> {
 
 fn parse_format(s: &str) -> Result<Format, String> {
     s.parse().map_err(|e: solitary::error::Error| e.to_string())
+}
+
+#[derive(Args)]
+pub struct EvalArgs {
+    /// Exponent of the force law, n > 1.
+    #[arg(long)]
+    pub n: f64,
+    /// Truncate after V2K.
+    #[arg(long, short = 'k', value_name = "K", default_value_t = 4)]
+    pub order: usize,
+    #[arg(long, default_value = "paper", value_parser = parse_param)]
+    pub param: Parameterization,
+    /// Times: A:B:STEP (inclusive) or a comma-separated list.
+    #[arg(long, short = 't', value_name = "A:B:STEP|LIST", allow_hyphen_values = true)]
+    pub t: String,
+    /// Delay between balls (default 1), by the scaling symmetry of Sec. II.
+    #[arg(long, conflicts_with = "peak")]
+    pub delay: Option<f64>,
+    /// Scale to this peak velocity instead of fixing the delay.
+    #[arg(long)]
+    pub peak: Option<f64>,
+    /// Also print the compression R(t) = int_t^{t+delay} v and the force R(t)^n.
+    #[arg(long)]
+    pub compression: bool,
+    /// csv or json.
+    #[arg(long, short, default_value = "csv", value_parser = ["csv", "json"])]
+    pub format: String,
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct WaveArgs {
+    /// Exponent of the force law, n > 1.
+    #[arg(long)]
+    pub n: f64,
+    /// Scale to this delay between balls (default 1).
+    #[arg(long, conflicts_with = "peak")]
+    pub delay: Option<f64>,
+    /// Scale to this peak velocity.
+    #[arg(long)]
+    pub peak: Option<f64>,
+    /// text (summary), json (summary and profile) or csv (profile: t, v, R, force).
+    #[arg(long, short, default_value = "text", value_parser = ["text", "json", "csv"])]
+    pub format: String,
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Number of balls (at least 2).
+    #[arg(long, default_value_t = 100)]
+    pub balls: usize,
+    /// Exponent of the force law, n > 1.
+    #[arg(long, default_value_t = 1.5)]
+    pub n: f64,
+    /// Initial velocity of ball 1.
+    #[arg(long, default_value_t = 1.0)]
+    pub striker: f64,
+    /// Integration tolerance (relative and absolute), in (0, 1).
+    #[arg(long, default_value_t = solitary::numeric::chain::DEFAULT_TOLERANCE)]
+    pub tol: f64,
+    /// Also record every ball's velocity at this time (integrated to it, not interpolated).
+    #[arg(long, value_name = "T")]
+    pub snapshot: Option<f64>,
+    /// Also give this ball's velocity rescaled to unit delay, for s = -6..6 (step 0.05).
+    #[arg(long, value_name = "BALL")]
+    pub profile_ball: Option<usize>,
+    /// text or json.
+    #[arg(long, short, default_value = "text", value_parser = ["text", "json"])]
+    pub format: String,
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct ValidateArgs {
+    /// Exponent of the force law, n > 1.
+    #[arg(long, default_value_t = 1.5)]
+    pub n: f64,
+    /// Truncations K to compare: a range A..B (inclusive) or a list.
+    #[arg(long, default_value = "0..4", value_parser = parse_orders)]
+    pub orders: Orders,
+    #[arg(long, default_value = "paper", value_parser = parse_param)]
+    pub param: Parameterization,
+    /// Also fit the convergence rate over several n near 1; exit 1 unless each slope is 2K+2.
+    #[arg(long)]
+    pub sweep: bool,
+    /// The exponents for --sweep (comma-separated; default: e = 0.1, 0.12, 0.14, 0.17, 0.2).
+    #[arg(long, value_delimiter = ',')]
+    pub ns: Option<Vec<f64>>,
+    /// Skip the chain simulation (compare with the exact wave only).
+    #[arg(long)]
+    pub no_simulation: bool,
+    /// The simulated ball whose rescaled velocity is compared.
+    #[arg(long, default_value_t = 50)]
+    pub ball: usize,
+    /// text or json.
+    #[arg(long, short, default_value = "text", value_parser = ["text", "json"])]
+    pub format: String,
+}
+
+#[derive(Args)]
+pub struct TailArgs {
+    /// Exponent of the force law, n > 1.
+    #[arg(long, default_value_t = 1.5)]
+    pub n: f64,
+    /// The simulated ball whose profile is used (in a chain of --balls).
+    #[arg(long, default_value_t = 50)]
+    pub ball: usize,
+    #[arg(long, default_value_t = 100)]
+    pub balls: usize,
+    /// How far ahead of the crest to follow the simulated profile, in delays.
+    #[arg(long, default_value_t = 12.0)]
+    pub depth: f64,
+    /// text or json.
+    #[arg(long, short, default_value = "text", value_parser = ["text", "json"])]
+    pub format: String,
+}
+
+/// Truncation orders from `A..B` or `a,b,c`.
+#[derive(Clone)]
+pub struct Orders(pub Vec<usize>);
+
+fn parse_orders(s: &str) -> Result<Orders, String> {
+    let bad = || format!("'{s}' is not a range A..B or a list of orders");
+    let list: Vec<usize> = if let Some((a, b)) = s.split_once("..") {
+        let (a, b): (usize, usize) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
+        if b < a {
+            return Err(format!("the range {a}..{b} is reversed"));
+        }
+        (a..=b).collect()
+    } else {
+        s.split(',').map(|x| x.trim().parse().map_err(|_| bad())).collect::<Result<_, _>>()?
+    };
+    if list.is_empty() { Err(bad()) } else { Ok(Orders(list)) }
 }

@@ -4,6 +4,7 @@
 
 mod args;
 mod engine;
+mod numeric;
 mod output;
 
 use std::process::ExitCode;
@@ -44,6 +45,11 @@ pub fn run() -> ExitCode {
         Command::Verify(a) => engine::verify(a),
         Command::CheckPaper(a) => engine::check_paper(a),
         Command::Latex(a) => engine::latex(a),
+        Command::Eval(a) => numeric::eval(a),
+        Command::Wave(a) => numeric::wave(a),
+        Command::Simulate(a) => numeric::simulate(a),
+        Command::Validate(a) => numeric::validate(a),
+        Command::Tail(a) => numeric::tail(a),
     };
     match result {
         Ok(Outcome::Success) => ExitCode::SUCCESS,

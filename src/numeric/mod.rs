@@ -3,7 +3,11 @@
 //! [`crate::coefficients`].
 
 pub mod chain;
+pub mod eval;
+pub mod grid;
 pub mod integrator;
 pub mod mp;
 pub mod nesterenko;
+pub mod tail;
+pub mod validate;
 pub mod wave;

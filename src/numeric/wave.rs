@@ -42,17 +42,43 @@
 //! acceleration, grid overrides). The returned [`Wave`] serialises to JSON with the profile as
 //! `"profile": {"t": [...], "v": [...]}`.
 //!
+//! # The iteration
+//!
+//! Petviashvili's iteration `r <- M^(n/(n-1)) Lambda * r^n`, `M = <r, r> / <r, Lambda * r^n>`,
+//! starts from the Gaussian `exp(1/2 - 6 e^2 t^2)`, `e^2 = (n-1)/(n+1)`, the leading order of
+//! the paper's Sec. VI. Storing only even functions removes the translation mode; the factor
+//! `M^(n/(n-1))` removes the growth of amplitude errors. Every other mode contracts, but near
+//! `n = 1` the slowest does so by only `2 - n` per step, so the iteration is accelerated by
+//! Anderson mixing (depth 8 by default). Measured (release build, this crate's bench): at
+//! `n = 1.01`, 33 iterations instead of 2382 for the plain iteration; at `n = 1.5`, 11
+//! instead of 75. The iteration stops at a fixed-point residual of `1e-15`, or where it stops
+//! improving, and fails unless it has reached [`Options::tolerance`].
+//!
 //! # The grid
 //!
-//! The domain is `[-L/2, L/2)` with `L/2` where the Gaussian core `exp(1/2 - 6 e^2 t^2)`,
-//! `e^2 = (n-1)/(n+1)`, is `1e-20` of its peak, plus 1.5 delays; the true wave decays faster
-//! than that Gaussian. The spacing is `h = 1/(2m)` (it divides the half delay, so the shifts
-//! by `±1/2` between `r`, `R` and the equation of motion are index shifts) with `m` chosen
-//! from the estimated spectral width. After solving, the solver measures what the wave does
-//! at the edges of the domain and in the top third of its spectrum; if either is above
-//! [`DOMAIN_TAIL`] or [`SPECTRAL_TAIL`] it enlarges the domain or halves the spacing and
-//! solves again from the current solution. The grid used and both measurements are reported
-//! in [`Discretization`].
+//! The domain is `[-L/2, L/2)` with `L/2` where the Gaussian core is `1e-20` of its peak,
+//! plus 1.5 delays; the true wave decays faster than that Gaussian. The spacing is
+//! `h = 1/(2m)` (it divides the half delay, so the shifts by `±1/2` between `r`, `R` and the
+//! equation of motion are index shifts) with `m` chosen from the measured width of the
+//! spectrum of `r^n` (about `28 e` near `n = 1`, `36 ln n` up to 2.5, `14 n` beyond). After
+//! solving, the solver bounds the wave one delay inside the edges of the domain and measures
+//! the top third of the spectrum of `r^n`; if either is above [`DOMAIN_TAIL`] or
+//! [`SPECTRAL_TAIL`] it enlarges the domain or halves the spacing and solves again from the
+//! current solution. The grid used and both measurements are reported in
+//! [`Discretization`]; for example `n = 1.5` gets `h = 1/10` on a period of 16 (160 nodes),
+//! `n = 1.01` gets `h = 1/8` on 90 (720 nodes).
+//!
+//! # Accuracy, range and cost
+//!
+//! Both residuals come out near `1e-15` for `n` from 1.001 to 50, and the virial identity
+//! holds to about `1e-15`. Grid values, and [`Wave::velocity_at`], carry an absolute error
+//! of about `1e-16` times the peak, so in the far tails (where the true wave falls like
+//! `exp(-A n^|t|)`) they are round-off, of either sign. Near `n = 1` the amplitude is
+//! ill-conditioned: the equation fixes it only through the factor `n - 1`, so the peak is
+//! determined to a few `1e-16/(n-1)` relative (`6e-14` at `n = 1.01`). A solve takes about
+//! 0.1 ms at `n = 1.5` and 1.5 ms at `n = 1.01`. The default tolerance is met for `n` from
+//! 1.001 to 50 (tested); round-off in `r^n` grows like `n`, so much larger `n` need a looser
+//! tolerance, and below 1.001 the amplitude's ill-conditioning does the same.
 //!
 //! # What is reported
 //!
@@ -103,12 +129,12 @@ pub const DOMAIN_TAIL: f64 = 1e-18;
 pub const SPECTRAL_TAIL: f64 = 1e-16;
 
 /// Domain enlargements and spacing halvings allowed before giving up.
-const MAX_REGRIDS: usize = 4;
+const MAX_REGRIDS: usize = 8;
 
 /// How the Petviashvili iteration is accelerated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum Acceleration {
-    /// The plain iteration; near `n = 1` it needs on the order of `30/(n-1)` steps.
+    /// The plain iteration; near `n = 1` it needs about `20/(n-1)` steps.
     Plain,
     /// Anderson mixing with this many stored differences.
     Anderson(usize),
@@ -117,8 +143,8 @@ pub enum Acceleration {
 /// Settings for [`solve_with`]; [`Options::default`] is what [`solve`] uses.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
-    /// The fixed-point residual that must be reached (the iteration continues past it to the
-    /// round-off floor, or to `1e-15`). Default `1e-13`.
+    /// The fixed-point residual that must be reached; the iteration continues past it until
+    /// `1e-15` or until it stops improving. Default `1e-13`.
     pub tolerance: f64,
     /// Default 5000.
     pub max_iterations: usize,
@@ -152,6 +178,7 @@ pub struct Profile {
     /// `N + 1` times from `-L/2` to `L/2` with spacing `h` (the end points are the same node
     /// of the periodic grid, listed twice so that the profile is symmetric).
     pub t: Vec<f64>,
+    /// The velocity `v(t)` at those times.
     pub v: Vec<f64>,
 }
 
@@ -178,6 +205,7 @@ pub struct Virial {
 /// The grid used and how well it holds the wave.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Discretization {
+    /// The grid of the final solve.
     pub grid: Grid,
     /// An upper bound on `r` one delay inside the domain's edges, relative to `max r`,
     /// extrapolated from where `r` is still far above round-off (`ln r` is concave, so its
@@ -232,7 +260,7 @@ pub fn solve_with(n: f64, options: &Options) -> Result<Wave> {
             Acceleration::Anderson(depth) => depth,
         },
     };
-    let mut grid = Grid::new(
+    let grid = Grid::new(
         options
             .per_half_delay
             .unwrap_or_else(|| grid::per_half_delay_for(n)),
@@ -240,6 +268,23 @@ pub fn solve_with(n: f64, options: &Options) -> Result<Wave> {
             .half_length
             .unwrap_or_else(|| grid::half_length_for(n)),
     )?;
+    let adapt = Adapt {
+        length: options.half_length.is_none(),
+        spacing: options.per_half_delay.is_none(),
+    };
+    solve_from(n, grid, adapt, &settings)
+}
+
+/// Which parts of the grid the solver may change.
+#[derive(Clone, Copy)]
+struct Adapt {
+    length: bool,
+    spacing: bool,
+}
+
+/// Solves on `grid` from the Gaussian `exp(1/2 - 6 e^2 t^2)`, then enlarges the domain or
+/// halves the spacing (as allowed) and solves again until the wave fits and is resolved.
+fn solve_from(n: f64, mut grid: Grid, adapt: Adapt, settings: &Settings) -> Result<Wave> {
     let e2 = grid::e_squared(n);
     let mut r: Vec<f64> = (0..=grid.points / 2)
         .map(|j| {
@@ -251,13 +296,13 @@ pub fn solve_with(n: f64, options: &Options) -> Result<Wave> {
     let mut regrids = 0;
     loop {
         let mut spectral = Spectral::new(&grid);
-        let converged = petviashvili::iterate(&mut spectral, n, r, &settings)?;
+        let converged = petviashvili::iterate(&mut spectral, n, r, settings)?;
         iterations += converged.iterations;
         r = converged.r;
         let domain_tail = domain_tail(&grid, &r);
         let spectral_tail = spectral_tail(&mut spectral, &r, n);
-        let wide_enough = domain_tail <= DOMAIN_TAIL || options.half_length.is_some();
-        let fine_enough = spectral_tail <= SPECTRAL_TAIL || options.per_half_delay.is_some();
+        let wide_enough = domain_tail <= DOMAIN_TAIL || !adapt.length;
+        let fine_enough = spectral_tail <= SPECTRAL_TAIL || !adapt.spacing;
         if wide_enough && fine_enough {
             let discretization = Discretization {
                 grid,
@@ -454,21 +499,9 @@ fn finish(
         },
         iterations,
         discretization,
-        velocity_series: significant(velocity_series),
-        compression_series: significant(compression_series),
+        velocity_series,
+        compression_series,
     }
-}
-
-/// The series without its trailing coefficients below `1e-20` of the largest: they are
-/// round-off, and leaving them out makes interpolation cheaper.
-fn significant(mut a: Vec<f64>) -> Vec<f64> {
-    let largest = a.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-    let keep = a
-        .iter()
-        .rposition(|c| c.abs() > 1e-20 * largest)
-        .map_or(1, |i| i + 1);
-    a.truncate(keep);
-    a
 }
 
 impl Wave {
@@ -492,6 +525,7 @@ impl Wave {
         &self.force
     }
 
+    /// How well the computed wave satisfies its equations.
     pub fn residual(&self) -> Residual {
         self.residual
     }
@@ -531,6 +565,7 @@ impl Wave {
         self.potential_energy
     }
 
+    /// How well `potential/kinetic = 2/(n+1)` holds.
     pub fn virial(&self) -> Virial {
         self.virial
     }
@@ -540,6 +575,7 @@ impl Wave {
         self.iterations
     }
 
+    /// The grid used and how well it holds the wave.
     pub fn discretization(&self) -> Discretization {
         self.discretization
     }
@@ -563,7 +599,7 @@ impl Wave {
 
     fn series_at(&self, a: &[f64], t: f64) -> f64 {
         let length = self.discretization.grid.length;
-        if !(t.abs() <= length / 2.0) {
+        if t.is_nan() || t.abs() > length / 2.0 {
             return 0.0;
         }
         let nyquist = self.discretization.grid.points / 2;

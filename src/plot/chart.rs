@@ -14,7 +14,9 @@ pub struct Chart {
     /// The parameters the figure was made with, drawn under the plot in a smaller font.
     /// Wrapped to the image width; `\n` forces a line break. May be empty.
     pub caption: String,
+    /// The horizontal axis.
     pub x: Axis,
+    /// The vertical axis.
     pub y: Axis,
     pub legend: Legend,
     /// Drawn in order, so later series lie on top.
@@ -42,31 +44,37 @@ impl Chart {
         }
     }
 
+    /// Sets the caption line.
     pub fn caption(mut self, caption: impl Into<String>) -> Self {
         self.caption = caption.into();
         self
     }
 
+    /// Sets where the legend goes.
     pub fn legend(mut self, legend: Legend) -> Self {
         self.legend = legend;
         self
     }
 
+    /// Adds a series on top of those already there.
     pub fn series(mut self, series: Series) -> Self {
         self.series.push(series);
         self
     }
 
+    /// Adds a reference line.
     pub fn reference_line(mut self, line: ReferenceLine) -> Self {
         self.reference_lines.push(line);
         self
     }
 
+    /// Adds a text annotation.
     pub fn annotation(mut self, annotation: Annotation) -> Self {
         self.annotations.push(annotation);
         self
     }
 
+    /// Overrides the image size in pixels (each side 300..=8000).
     pub fn size(mut self, width: u32, height: u32) -> Self {
         self.size = (width, height);
         self
@@ -85,6 +93,7 @@ pub struct Axis {
 }
 
 impl Axis {
+    /// A linear axis fitted to the data.
     pub fn linear(label: impl Into<String>) -> Self {
         Axis {
             label: label.into(),
@@ -93,6 +102,7 @@ impl Axis {
         }
     }
 
+    /// A log10 axis fitted to the data.
     pub fn log10(label: impl Into<String>) -> Self {
         Axis {
             label: label.into(),
@@ -101,12 +111,14 @@ impl Axis {
         }
     }
 
+    /// Shows exactly `low ..= high` (data units; both positive on a log axis).
     pub fn range(mut self, low: f64, high: f64) -> Self {
         self.range = Some((low, high));
         self
     }
 }
 
+/// How data values map to positions along an axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Scale {
     Linear,
@@ -139,6 +151,7 @@ pub struct Series {
 }
 
 impl Series {
+    /// A solid line through the points.
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>, color: Color) -> Self {
         Series {
             label: label.into(),
@@ -148,6 +161,7 @@ impl Series {
         }
     }
 
+    /// A dashed line through the points.
     pub fn dashed(label: impl Into<String>, points: Vec<(f64, f64)>, color: Color) -> Self {
         Series {
             label: label.into(),
@@ -157,6 +171,7 @@ impl Series {
         }
     }
 
+    /// One marker per point, unconnected.
     pub fn markers(
         label: impl Into<String>,
         points: Vec<(f64, f64)>,
@@ -172,6 +187,7 @@ impl Series {
     }
 }
 
+/// How a series is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Style {
     Line,
@@ -180,6 +196,7 @@ pub enum Style {
     Markers(Marker),
 }
 
+/// Marker shapes, all outlined except `FilledCircle`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Marker {
     Circle,
@@ -249,6 +266,7 @@ pub struct ReferenceLine {
 }
 
 impl ReferenceLine {
+    /// The line `y = y`.
     pub fn horizontal(y: f64, label: impl Into<String>) -> Self {
         ReferenceLine {
             orientation: Orientation::Horizontal,
@@ -257,6 +275,7 @@ impl ReferenceLine {
         }
     }
 
+    /// The line `x = x`.
     pub fn vertical(x: f64, label: impl Into<String>) -> Self {
         ReferenceLine {
             orientation: Orientation::Vertical,
@@ -266,6 +285,7 @@ impl ReferenceLine {
     }
 }
 
+/// Which way a reference line runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Orientation {
     Horizontal,
@@ -282,6 +302,7 @@ pub struct Annotation {
 }
 
 impl Annotation {
+    /// `text` starting at `(x, y)`.
     pub fn new(x: f64, y: f64, text: impl Into<String>) -> Self {
         Annotation {
             x,

@@ -30,13 +30,14 @@ pub enum DropReason {
 impl fmt::Display for Dropped {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let why = match self.reason {
-            DropReason::NotFinite => "are not finite",
-            DropReason::NotPositiveX => "have x <= 0 on the log10 x axis",
-            DropReason::NotPositiveY => "have y <= 0 on the log10 y axis",
+            DropReason::NotFinite => "not finite",
+            DropReason::NotPositiveX => "x <= 0 on the log10 x axis",
+            DropReason::NotPositiveY => "y <= 0 on the log10 y axis",
         };
+        let points = if self.count == 1 { "point" } else { "points" };
         write!(
             f,
-            "series {} ({:?}): {} points {why} and were not drawn",
+            "series {} ({:?}): {} {points} not drawn ({why})",
             self.series, self.label, self.count
         )
     }

@@ -9,7 +9,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{BLACK, Color as _, TextStyle, WHITE};
 
 use super::axis::Fitted;
-use super::chart::{Chart, Color, Orientation, Style};
+use super::chart::{Chart, Color, Marker, Orientation, Style};
 use super::data::Prepared;
 use super::geometry::{Point, Rect, dashes};
 use super::text::Canvas;
@@ -87,7 +87,7 @@ pub(super) fn tick_targets(size: (u32, u32)) -> (usize, usize) {
 /// What a series looks like on the canvas: visible line pieces, or visible marker centres.
 pub(super) enum Shape {
     Runs(Vec<Vec<Point>>),
-    Points(Vec<Point>),
+    Marks(Marker, Vec<Point>),
 }
 
 /// Maps axis units to pixels inside the frame.
@@ -99,13 +99,13 @@ struct View<'a> {
 
 impl View<'_> {
     fn px(&self, u: f64) -> f64 {
-        // Far-off points are pulled in to where clipping still gives the right slope to
-        // within a pixel but i32 cannot overflow.
-        (self.plot.x0 + self.x.fraction(u) * (self.plot.x1 - self.plot.x0)).clamp(-1e9, 1e9)
+        // A value far outside a zoomed axis can map beyond f64; clipping needs finite ends,
+        // and at 1e300 pixels the clamp bends no visible segment.
+        (self.plot.x0 + self.x.fraction(u) * (self.plot.x1 - self.plot.x0)).clamp(-1e300, 1e300)
     }
 
     fn py(&self, v: f64) -> f64 {
-        (self.plot.y1 - self.y.fraction(v) * (self.plot.y1 - self.plot.y0)).clamp(-1e9, 1e9)
+        (self.plot.y1 - self.y.fraction(v) * (self.plot.y1 - self.plot.y0)).clamp(-1e300, 1e300)
     }
 
     fn shape(&self, style: Style, points: &[Option<(f64, f64)>]) -> Shape {
@@ -115,7 +115,7 @@ impl View<'_> {
             .collect();
         match style {
             Style::Line | Style::Dashed => Shape::Runs(self.plot.clip_polyline(&pixels)),
-            Style::Markers(_) => {
+            Style::Markers(marker) => {
                 // Half a pixel of slack keeps markers exactly on the frame.
                 let r = self.plot;
                 let within = Rect {
@@ -124,7 +124,8 @@ impl View<'_> {
                     x1: r.x1 + 0.5,
                     y1: r.y1 + 0.5,
                 };
-                Shape::Points(
+                Shape::Marks(
+                    marker,
                     pixels
                         .into_iter()
                         .flatten()
@@ -163,18 +164,17 @@ pub(super) fn draw<DB: DrawingBackend>(
         .map(|(s, p)| view.shape(s.style, p))
         .collect();
     for (series, shape) in chart.series.iter().zip(&shapes) {
-        match (shape, series.style) {
-            (Shape::Runs(runs), style) => {
+        match shape {
+            Shape::Runs(runs) => {
                 for run in runs {
-                    marks::line(area, run, style, series.color, &m)?;
+                    marks::line(area, run, series.style, series.color, &m)?;
                 }
             }
-            (Shape::Points(points), Style::Markers(marker)) => {
+            Shape::Marks(marker, points) => {
                 for &p in points {
-                    marks::marker(area, marker, p, series.color, &m)?;
+                    marks::marker(area, *marker, p, series.color, &m)?;
                 }
             }
-            (Shape::Points(_), _) => {}
         }
     }
     frame(area, &view, &m)?;

@@ -121,7 +121,7 @@ fn covered(rect: &Rect, shapes: &[Shape], marker_radius: f64) -> usize {
                 .flat_map(|run| run.windows(2))
                 .filter(|seg| rect.clip(seg[0], seg[1]).is_some())
                 .count(),
-            Shape::Points(points) => points.iter().filter(|&&p| grown.contains(p)).count(),
+            Shape::Marks(_, points) => points.iter().filter(|&&p| grown.contains(p)).count(),
         })
         .sum()
 }

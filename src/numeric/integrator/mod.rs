@@ -256,7 +256,8 @@ pub struct Dop853 {
     dense_t0: f64,
     dense_h: f64,
     dense_end: f64,
-    /// Event values at the current point; 0 marks a function that has just fired.
+    /// Event values at the current point; 0 marks a function that has just fired and is
+    /// to be ignored until it moves off zero.
     g: Vec<f64>,
     g_new: Vec<f64>,
     hits: Vec<EventHit>,
@@ -357,17 +358,12 @@ impl Dop853 {
 
     /// Tells the integrator that the system changed at the current point (after
     /// [`Advance::Stopped`], typically): the derivative and the event values are evaluated
-    /// afresh. Functions that have just fired stay marked as such.
+    /// afresh, and every event function is watched from its new value on.
     ///
     /// The dense output of the step that ended here remains available only if it was
     /// requested before this call; otherwise it shrinks to the current point.
     pub fn system_changed<S: System>(&mut self, sys: &mut S) -> Result<()> {
         self.evaluate_here(sys)?;
-        for hit in &self.hits {
-            if let Some(g) = self.g.get_mut(hit.index) {
-                *g = 0.0;
-            }
-        }
         if !self.dense_ready {
             self.collapse_dense();
         }
@@ -573,12 +569,18 @@ impl Dop853 {
         self.hits.truncate(self.hits.len() - dropped);
         self.stats.events -= dropped;
         self.stop_at(sys, stop)?;
-        for (k, g) in self.g.iter_mut().enumerate() {
+        for (k, g) in self.g_new.iter_mut().enumerate() {
             *g = sys.event_value(k, self.t, &self.y[..]);
         }
+        // A function placed at the stop but still (by a rounding) on its old side would be
+        // found again at once: mark it as just fired instead.
         for hit in &self.hits {
-            self.g[hit.index] = 0.0;
+            let (before, now) = (self.g[hit.index], &mut self.g_new[hit.index]);
+            if (before > 0.0 && *now > 0.0) || (before < 0.0 && *now < 0.0) {
+                *now = 0.0;
+            }
         }
+        std::mem::swap(&mut self.g, &mut self.g_new);
         Ok(true)
     }
 

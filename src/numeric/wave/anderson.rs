@@ -9,9 +9,11 @@
 use std::collections::VecDeque;
 
 /// A difference column whose part orthogonal to the newer columns is below this fraction of
-/// its length carries no new direction, only round-off, and is left out of the least-squares
-/// problem.
-const DEPENDENCE: f64 = 1e-9;
+/// its length is left out of the least-squares problem. Keeping nearly dependent columns
+/// lets round-off in them produce huge mixing coefficients; at `1e-9` the mixing stalled
+/// near `1e-13` for `n = 1.001` with depth 16, at `1e-3` it converges for every depth tried
+/// (2 to 24) and `n` from 1.001 to 4, in as few or fewer iterations.
+const DEPENDENCE: f64 = 1e-3;
 
 pub(super) struct Anderson {
     depth: usize,
@@ -44,7 +46,7 @@ impl Anderson {
         }
     }
 
-    /// Forgets the history, after a step that went wrong.
+    /// Forgets the history, when the mixing has stalled.
     pub(super) fn reset(&mut self) {
         self.previous = None;
         self.df.clear();

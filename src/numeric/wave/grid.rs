@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 
 /// The largest grid accepted, so that a request for `n` extremely close to 1 fails with a
 /// message instead of exhausting memory.
-pub const MAX_POINTS: usize = 1 << 22;
+pub(super) const MAX_POINTS: usize = 1 << 22;
 
 /// A periodic grid of `points` nodes `t_j = j h` on `[-L/2, L/2)` with `h = 1/(2m)`.
 ///
@@ -27,7 +27,7 @@ pub struct Grid {
 
 impl Grid {
     /// The grid with `m` nodes per half delay covering at least `[-half_length, half_length]`.
-    pub fn new(per_half_delay: usize, half_length: f64) -> Result<Grid> {
+    pub(super) fn new(per_half_delay: usize, half_length: f64) -> Result<Grid> {
         if per_half_delay == 0 {
             return Err(Error::InvalidInput(
                 "the grid needs at least one node per half delay".into(),
@@ -56,13 +56,8 @@ impl Grid {
         })
     }
 
-    /// The grid chosen for exponent `n`: see [`half_length_for`] and [`per_half_delay_for`].
-    pub fn for_exponent(n: f64) -> Result<Grid> {
-        Grid::new(per_half_delay_for(n), half_length_for(n))
-    }
-
     /// The time of full-grid node `j` (`j` in `0..N`, wrapping at `N/2`).
-    pub fn time(&self, j: usize) -> f64 {
+    pub(super) fn time(&self, j: usize) -> f64 {
         if j <= self.points / 2 {
             j as f64 * self.spacing
         } else {
@@ -82,12 +77,12 @@ pub(super) fn e_squared(n: f64) -> f64 {
 /// Gaussian (the paper's Sec. IV), so where that Gaussian is `1e-20` of its peak the wave is
 /// smaller still. One more delay covers the half-delay offset of the compression and leaves
 /// a margin that the solver checks afterwards.
-pub fn half_length_for(n: f64) -> f64 {
+pub(super) fn half_length_for(n: f64) -> f64 {
     (20.0 * std::f64::consts::LN_10 / (6.0 * e_squared(n))).sqrt() + 1.5
 }
 
 /// Nodes per half delay for exponent `n`.
-pub fn per_half_delay_for(n: f64) -> usize {
+pub(super) fn per_half_delay_for(n: f64) -> usize {
     let e = e_squared(n).sqrt();
     // Where the spectrum of r^n falls below 1e-16 of the peak of r^n, measured on fine grids
     // for n from 1.01 to 20: k = 28 e near n = 1 (the Gaussian core's spectrum
@@ -109,7 +104,7 @@ fn smooth_even_at_least(n: usize) -> usize {
     loop {
         let mut rest = candidate;
         for p in [2, 3, 5] {
-            while rest % p == 0 {
+            while rest.is_multiple_of(p) {
                 rest /= p;
             }
         }

@@ -26,17 +26,17 @@ pub(super) struct Settings {
     pub depth: usize,
 }
 
-/// Iterations without a new best residual after which the residual is taken to have reached
-/// its round-off floor.
+/// Iterations without a new best residual after which the iteration has stalled: at its
+/// round-off floor if the tolerance is met, otherwise the mixing is restarted.
 const PATIENCE: usize = 12;
+
+const MAX_RESTARTS: usize = 3;
 
 pub(super) struct Converged {
     /// The centred compression on the half grid.
     pub r: Vec<f64>,
     /// Maps evaluated.
     pub iterations: usize,
-    /// `max |r - Lambda * r^n| / max |r|` at `r`.
-    pub residual: f64,
 }
 
 /// Iterates from the even, positive guess `r` (half grid).
@@ -56,11 +56,11 @@ pub(super) fn iterate(
     let mut since_best = 0;
     let mut anderson = Anderson::new(settings.depth, len);
     let mut iterations = 0;
+    let mut restarts = 0;
     while iterations < settings.max_iterations {
         spectral.hat_of_power(&r, n, &mut image);
         iterations += 1;
         let residual = relative_difference(&r, &image);
-        if std::env::var("WAVE_TRACE").is_ok() { eprintln!("it {iterations} res {residual:.3e}"); }
         if !residual.is_finite() {
             return Err(Error::Numeric(format!(
                 "the Petviashvili iteration for n = {n} produced a non-finite iterate"
@@ -73,8 +73,20 @@ pub(super) fn iterate(
         } else {
             since_best += 1;
         }
-        if best_residual <= settings.target || since_best >= PATIENCE {
+        if best_residual <= settings.target {
             break;
+        }
+        if since_best >= PATIENCE {
+            if best_residual <= settings.tolerance || restarts == MAX_RESTARTS {
+                break;
+            }
+            // Stalled above the tolerance: the stored differences have become inconsistent
+            // (round-off in nearly parallel columns), so start the mixing afresh from the best.
+            restarts += 1;
+            since_best = 0;
+            anderson.reset();
+            r.copy_from_slice(&best);
+            continue;
         }
         let stabiliser = (weighted_dot(&r, &r) / weighted_dot(&r, &image)).powf(exponent);
         if !(stabiliser.is_finite() && stabiliser > 0.0) {
@@ -85,6 +97,11 @@ pub(super) fn iterate(
         for (m, &g) in mapped.iter_mut().zip(&image) {
             *m = stabiliser * g;
         }
+        // P is homogeneous of degree zero, so rescaling r leaves P(r) alone; scaling it to
+        // match P(r) removes from P(r) - r the amplitude jitter that the factor M^(n/(n-1))
+        // amplifies from round-off (by n/(n-1)), which near n = 1 would stall the mixing.
+        let match_amplitude = plain_dot(&r, &mapped) / plain_dot(&r, &r);
+        r.iter_mut().for_each(|x| *x *= match_amplitude);
         anderson.step(&r, &mapped, &mut next);
         std::mem::swap(&mut r, &mut next);
     }
@@ -98,7 +115,6 @@ pub(super) fn iterate(
     Ok(Converged {
         r: best,
         iterations,
-        residual: best_residual,
     })
 }
 
@@ -118,4 +134,8 @@ fn weighted_dot(a: &[f64], b: &[f64]) -> f64 {
     let last = a.len() - 1;
     let inner: f64 = a[1..last].iter().zip(&b[1..last]).map(|(x, y)| x * y).sum();
     a[0] * b[0] + a[last] * b[last] + 2.0 * inner
+}
+
+fn plain_dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

@@ -18,7 +18,8 @@ pub struct Scaled<'a> {
 }
 
 impl Wave {
-    /// The wave with time scaled by `alpha > 0`, i.e. with delay `1/alpha`.
+    /// The wave with time scaled by `alpha > 0`, i.e. with delay `1/alpha`. Fails with
+    /// [`Error::InvalidInput`] if its velocities or energies would overflow or underflow.
     pub fn scaled(&self, alpha: f64) -> Result<Scaled<'_>> {
         if !(alpha.is_finite() && alpha > 0.0) {
             return Err(Error::InvalidInput(format!(
@@ -82,6 +83,7 @@ impl Scaled<'_> {
         1.0 / self.alpha
     }
 
+    /// `alpha^((n+1)/(n-1)) v(alpha t)`.
     pub fn velocity_at(&self, t: f64) -> f64 {
         self.velocity * self.wave.velocity_at(self.alpha * t)
     }
@@ -91,14 +93,17 @@ impl Scaled<'_> {
         self.compression * self.wave.compression_at(self.alpha * t)
     }
 
+    /// The contact force `R(t)^n`.
     pub fn force_at(&self, t: f64) -> f64 {
         self.compression_at(t).max(0.0).powf(self.wave.n)
     }
 
+    /// The velocity at the crest, `t = 0`.
     pub fn peak_velocity(&self) -> f64 {
         self.velocity * self.wave.peak_velocity
     }
 
+    /// `max R`, at `t = -delay/2`.
     pub fn peak_compression(&self) -> f64 {
         self.compression * self.wave.peak_compression
     }

@@ -122,7 +122,10 @@ impl Spectral {
         self.load_even(|j| scaled[j]);
         self.inverse
             .process_with_scratch(&mut self.buffer, &mut self.scratch);
-        self.buffer[..self.half_len()].iter().map(|c| c.re).collect()
+        self.buffer[..self.half_len()]
+            .iter()
+            .map(|c| c.re)
+            .collect()
     }
 
     /// The derivative, on the full periodic grid (`t_j = j h`, wrapping at `N/2`), of the even
@@ -148,5 +151,9 @@ impl Spectral {
 /// The value at full-grid index `j` of an even function stored by its half.
 pub(super) fn even_at(half: &[f64], points: usize, j: usize) -> f64 {
     let j = j % points;
-    if j < half.len() { half[j] } else { half[points - j] }
+    if j < half.len() {
+        half[j]
+    } else {
+        half[points - j]
+    }
 }

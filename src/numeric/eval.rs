@@ -1,0 +1,212 @@
+//! The asymptotic solution as numbers: `v(t) = exp(W(e t))` truncated after `V_2K`.
+//!
+//! **Accuracy.** Summing `sum_k e^2k V_2k(e t)` in floating point would add terms of both signs
+//! from different orders and lose digits to cancellation. Instead the exponent is assembled
+//! exactly: with `e^2` known as a rational (exactly, for the `paper` and `linear`
+//! parameterisations, from the binary value of `n`), `W(e t) = sum_j d_j t^(2j)` with rational
+//! `d_j = e^(2j) sum_k e^(2k) [tau^(2j)] V_2k`, and each `d_j` is rounded to `f64` once. The
+//! only floating-point work left is one Horner pass in `t^2` and one `exp`, both accurate to a
+//! few ulps relative to `|W|`. Where `exp` underflows the result is exactly `0.0`. (For
+//! `n = exp(e^2)`, `e^2 = ln n` is irrational; it is rounded once and the rest is the same.)
+
+use crate::coefficients::Coefficients;
+use crate::error::{Error, Result};
+use crate::exact::{Rat, ToPrimitive};
+use crate::numeric::mp::gauss_legendre;
+use crate::param::Parameterization;
+use crate::poly::Poly;
+
+/// Gauss–Legendre points for `R(t) = int_t^{t+1} v`: `v` is entire and varies on the scale
+/// `1/e >= 1`, so this many nodes reach double precision.
+const QUADRATURE_NODES: usize = 24;
+
+/// The truncated asymptotic velocity for one `n`, optionally rescaled.
+#[derive(Clone, Debug)]
+pub struct Formula {
+    pub n: f64,
+    pub e: f64,
+    pub param: Parameterization,
+    /// The series includes `V_2K` for this `K`.
+    pub order: usize,
+    /// `d_j`: `W(e t) = sum_j d_j t^(2j)` at unit delay.
+    pub exponent: Vec<f64>,
+    /// The scaling symmetry: `alpha^((n+1)/(n-1)) v(alpha t)` has delay `1/alpha`.
+    pub alpha: f64,
+    nodes: Vec<(f64, f64)>,
+}
+
+impl Formula {
+    /// The series truncated after `V_2K` (`K <= c.order()`) at exponent `n > 1`.
+    pub fn new(c: &Coefficients, order: usize, n: f64) -> Result<Formula> {
+        if order > c.order() {
+            return Err(Error::InvalidInput(format!("order {order} asked of coefficients computed to {}", c.order())));
+        }
+        let e = c.param.e_of_n(n)?;
+        let e2 = match c.param {
+            Parameterization::Paper => {
+                let n = Rat::from_float(n).expect("finite");
+                let one = Rat::from_integer(1.into());
+                (&n - &one) / (&n + &one)
+            }
+            Parameterization::Linear => Rat::from_float(n).expect("finite") - Rat::from_integer(1.into()),
+            Parameterization::Exp => Rat::from_float(e * e).expect("finite"),
+        };
+        let mut power = Rat::from_integer(1.into());
+        let mut terms = Vec::with_capacity(order + 1);
+        for k in 0..=order {
+            terms.push(c.term(k).scale(&power));
+            power *= &e2;
+        }
+        let w: Poly = Poly::sum(&terms);
+        let mut e2j = Rat::from_integer(1.into());
+        let mut exponent = Vec::new();
+        for j in (0..w.len()).step_by(2) {
+            exponent.push((w.coeff(j) * &e2j).to_f64().unwrap_or(f64::NAN));
+            e2j *= &e2;
+        }
+        if exponent.iter().any(|x| !x.is_finite()) {
+            return Err(Error::Numeric(format!("the exponent at n = {n} does not fit in double precision")));
+        }
+        let nodes = gauss_legendre(QUADRATURE_NODES, 128).iter().map(|(x, w)| (x.to_f64(), w.to_f64())).collect();
+        Ok(Formula { n, e, param: c.param, order, exponent, alpha: 1.0, nodes })
+    }
+
+    /// The same wave with delay `delay` between balls instead of 1.
+    pub fn with_delay(mut self, delay: f64) -> Result<Formula> {
+        if !(delay.is_finite() && delay > 0.0) {
+            return Err(Error::InvalidInput(format!("the delay must be a positive number, got {delay}")));
+        }
+        self.alpha = 1.0 / delay;
+        Ok(self)
+    }
+
+    /// The same wave scaled to the peak velocity `peak`.
+    pub fn with_peak_velocity(mut self, peak: f64) -> Result<Formula> {
+        if !(peak.is_finite() && peak > 0.0) {
+            return Err(Error::InvalidInput(format!("the peak velocity must be a positive number, got {peak}")));
+        }
+        let unit_peak = self.exponent[0].exp();
+        self.alpha = (peak / unit_peak).powf((self.n - 1.0) / (self.n + 1.0));
+        Ok(self)
+    }
+
+    fn amplitude(&self) -> f64 {
+        self.alpha.powf((self.n + 1.0) / (self.n - 1.0))
+    }
+
+    /// `W(e t)` at unit delay.
+    pub fn unit_exponent(&self, t: f64) -> f64 {
+        let s = t * t;
+        self.exponent.iter().rev().fold(0.0, |acc, d| acc * s + d)
+    }
+
+    /// `v(t)`; exactly `0.0` where it underflows, `+inf` only where a truncation with a
+    /// positive leading coefficient has grown past the double range.
+    pub fn velocity(&self, t: f64) -> f64 {
+        self.amplitude() * self.unit_exponent(self.alpha * t).exp()
+    }
+
+    /// `R(t) = int_t^{t+1/alpha} v`, the compression of the contact ahead of the ball.
+    pub fn compression(&self, t: f64) -> f64 {
+        // Substituting s = alpha t': amplitude / alpha * int_{alpha t}^{alpha t + 1} v_unit.
+        let start = self.alpha * t;
+        let unit: f64 = self.nodes.iter().map(|(x, w)| w * self.unit_exponent(start + x).exp()).sum();
+        self.amplitude() / self.alpha * unit
+    }
+
+    /// `R(t)^n`, the contact force.
+    pub fn force(&self, t: f64) -> f64 {
+        self.compression(t).powf(self.n)
+    }
+
+    /// The largest `|t|` up to which the truncated exponent keeps decreasing, if it turns
+    /// upward at all (a positive leading coefficient: the paper's warning about `V_6`).
+    pub fn turning_point(&self) -> Option<f64> {
+        let lead = *self.exponent.last()?;
+        if lead <= 0.0 || self.exponent.len() < 2 {
+            return None;
+        }
+        // W'(t) = sum_j 2j d_j t^(2j-1) changes sign where the exponent stops falling: scan out
+        // from the crest and bisect the first sign change of W'(t)/t.
+        let slope = |t: f64| -> f64 {
+            let s = t * t;
+            self.exponent.iter().enumerate().skip(1).rev().fold(0.0, |acc, (j, d)| acc * s + 2.0 * j as f64 * d)
+        };
+        let (mut lo, mut hi) = (0.0, 1e-3);
+        while slope(hi) < 0.0 {
+            lo = hi;
+            hi *= 1.25;
+            if hi > 1e12 {
+                return None;
+            }
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if slope(mid) < 0.0 { lo = mid } else { hi = mid }
+        }
+        Some(0.5 * (lo + hi) / self.alpha)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::coefficients::compute;
+
+    #[test]
+    fn matches_the_paper_formula_at_three_halves() {
+        let c = compute(Parameterization::Paper, 2, |_, _| {}).unwrap();
+        let f = Formula::new(&c, 2, 1.5).unwrap();
+        let e: f64 = 0.2f64.sqrt();
+        assert!((f.e - e).abs() < 1e-15);
+        for t in [0.0, 0.7, 1.9, 3.3] {
+            let tau: f64 = e * t;
+            let v2 = -1.0 / 20.0 + 12.0 / 5.0 * tau.powi(2) - 12.0 / 5.0 * tau.powi(4);
+            let v4 = -211.0 / 2100.0 + 6.0 / 25.0 * tau.powi(2) + 48.0 / 175.0 * tau.powi(4) - 96.0 / 175.0 * tau.powi(6);
+            let direct = (0.5 - 6.0 * tau * tau + e * e * v2 + e.powi(4) * v4).exp();
+            assert!((f.velocity(t) - direct).abs() <= 1e-14 * direct, "t = {t}");
+        }
+        assert_eq!(f.velocity(60.0), 0.0);
+    }
+
+    #[test]
+    fn compression_is_the_integral_of_velocity() {
+        let c = compute(Parameterization::Paper, 3, |_, _| {}).unwrap();
+        let f = Formula::new(&c, 3, 1.5).unwrap();
+        // Composite Simpson with many panels as an independent reference.
+        let t0 = -0.4;
+        let m = 2000;
+        let h = 1.0 / m as f64;
+        let simpson: f64 = (0..=m)
+            .map(|i| {
+                let w = if i == 0 || i == m { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+                w * f.velocity(t0 + i as f64 * h)
+            })
+            .sum::<f64>()
+            * h
+            / 3.0;
+        assert!((f.compression(t0) - simpson).abs() < 1e-12);
+    }
+
+    #[test]
+    fn scaling_changes_delay_and_peak_consistently() {
+        let c = compute(Parameterization::Paper, 2, |_, _| {}).unwrap();
+        let unit = Formula::new(&c, 2, 1.5).unwrap();
+        let slow = unit.clone().with_delay(2.0).unwrap();
+        // Delay 2 at n = 3/2: v_2(t) = 2^-5 v(t/2).
+        assert!((slow.velocity(1.4) - unit.velocity(0.7) / 32.0).abs() < 1e-16);
+        let peaked = unit.clone().with_peak_velocity(0.9).unwrap();
+        assert!((peaked.velocity(0.0) - 0.9).abs() < 1e-15);
+        assert!(unit.clone().with_delay(-1.0).is_err());
+    }
+
+    #[test]
+    fn a_positive_leading_coefficient_is_located() {
+        let c = compute(Parameterization::Paper, 4, |_, _| {}).unwrap();
+        assert!(Formula::new(&c, 2, 1.5).unwrap().turning_point().is_none());
+        let after_v6 = Formula::new(&c, 3, 1.5).unwrap();
+        let t = after_v6.turning_point().expect("V6 has a positive leading coefficient");
+        assert!(after_v6.velocity(t * 1.5) > after_v6.velocity(t));
+        assert!(Formula::new(&c, 4, 1.5).unwrap().turning_point().is_none());
+    }
+}

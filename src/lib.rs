@@ -1,8 +1,70 @@
+//! # solitary
+//!
+//! The solitary wave in a chain of elastic spheres as exact formulas to any order, after
+//! A. Chatterjee, *Asymptotic solution for solitary waves in a chain of elastic spheres*,
+//! Phys. Rev. E **59**, 5912 (1999), with independent numerics to hold them against.
+//!
+//! Balls interact with the force `[x]_+^n`; the travelling wave with unit delay between balls
+//! satisfies `u''(t) = [u(t+1)-u(t)]^n - [u(t)-u(t-1)]^n`. With `n = (1+e^2)/(1-e^2)` and the slow
+//! time `tau = e t`, the ball velocity is a perturbed Gaussian
+//! `v = exp(1/2 - 6 tau^2 + e^2 V2(tau) + e^4 V4(tau) + ...)` with even polynomials `V2k`.
+//!
+//! ## The exact series
+//!
+//! ```
+//! use solitary::coefficients::compute;
+//! use solitary::param::Parameterization;
+//!
+//! // W0 and V2..V8, derived from the equation of motion (nothing is typed in).
+//! let c = compute(Parameterization::Paper, 4, |_k, _of| {})?;
+//! assert_eq!(c.v[0].coeffs().iter().map(|x| x.to_string()).collect::<Vec<_>>(),
+//!            ["-1/20", "0", "12/5", "0", "-12/5"]);             // the paper's Eq. (15)
+//! // The operator of every order, read off the expansion: the paper's Eq. (14).
+//! assert_eq!(c.operator.coeffs()[3].coeff(0).to_string(), "1/12");
+//! # Ok::<(), solitary::error::Error>(())
+//! ```
+//!
+//! [`coefficients::compute`] runs the online expansion of [`expansion`] (all intermediates as
+//! series in `e` with polynomial coefficients, [`series`] over [`poly`] over [`exact`]), finds
+//! the leading Gaussian ([`leading`]), derives the linear operator and solves each order for its
+//! unique even polynomial ([`solve`]), and confirms after each order that the residual vanishes
+//! exactly. [`export`] prints the result as text, LaTeX, JSON, or input for SymPy, Mathematica
+//! and Symbolica; [`paper`] checks everything the paper prints; [`verify`] re-checks any order
+//! with a deliberately plain oracle and an extended-precision residual of the delay equation.
+//! The derivation is written out in `derivations/derivation.md`.
+//!
+//! ## The numbers
+//!
+//! ```
+//! use solitary::coefficients::compute;
+//! use solitary::numeric::{eval::Formula, nesterenko::Nesterenko, wave};
+//! use solitary::param::Parameterization;
+//!
+//! let c = compute(Parameterization::Paper, 2, |_, _| {})?;
+//! let series = Formula::new(&c, 2, 1.5)?;        // the paper's Eq. (17) at n = 3/2
+//! let exact = wave::solve(1.5)?;                 // the travelling wave, no asymptotics
+//! let nesterenko = Nesterenko::new(1.5)?;        // (25/16) cos^4(2t/sqrt 10)
+//! let err = |v: f64| (v - exact.velocity_at(0.0)).abs();
+//! assert!(err(series.velocity(0.0)) < 1e-3 && err(nesterenko.velocity(0.0)) > 1e-2);
+//! # Ok::<(), solitary::error::Error>(())
+//! ```
+//!
+//! [`numeric::eval`] evaluates a truncated series in double precision without cancellation;
+//! [`numeric::wave`] solves the advance-delay equation spectrally; [`numeric::chain`]
+//! simulates the struck chain of Sec. III with an adaptive DOP853 integrator that treats every
+//! contact opening as a located event ([`numeric::integrator`]); [`numeric::validate`] and
+//! [`numeric::tail`] hold the series against both; [`figures`] draws the paper's figures and
+//! two more from these computations, through the small renderer in [`plot`].
+//!
+//! The library never prints; errors are [`error::Error`] values. The `solitary` binary is a
+//! thin command-line layer over these modules (`solitary --help`).
+
 pub mod coefficients;
 pub mod error;
 pub mod exact;
-pub mod export;
 pub mod expansion;
+pub mod export;
+pub mod figures;
 pub mod interop;
 pub mod io;
 pub mod leading;

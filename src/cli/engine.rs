@@ -78,7 +78,7 @@ pub fn verify(a: VerifyArgs) -> Result<Outcome> {
 
 fn verify_text(r: &VerifyReport) -> String {
     let mut s = format!("verify: V2..V{} ({} parameterisation)\n\n", 2 * r.order, r.parameterization);
-    s += "(a) exact: substitute W0..V{2K} into a plain re-expansion of e W' = F(tau) - exp(W(tau-e)-W(tau)) F(tau-e)\n";
+    s += &format!("(a) exact: substitute W0..V{} into a plain re-expansion of e W' = F(tau) - exp(W(tau-e)-W(tau)) F(tau-e)\n", 2 * r.order);
     s += &format!(
         "    orders e^0..e^{} vanish: {}; first non-zero order: {} (expected e^{}, where V{} enters)\n",
         r.exact.last_zero,

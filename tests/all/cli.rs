@@ -135,3 +135,75 @@ fn the_latex_document_compiles_with_pdflatex() {
     assert!(!log.contains("Overfull \\hbox"), "overfull lines in the document");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn numeric_commands_give_the_documented_json_fields() {
+    let o = solitary(&["wave", "--n", "1.5", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let w: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for key in ["n", "peak_velocity", "peak_compression", "momentum", "kinetic_energy", "potential_energy", "residual"] {
+        assert!(w[key].is_number(), "wave.{key}");
+    }
+    assert!(w["residual"].as_f64().unwrap() < 1e-13);
+    assert_eq!(w["profile"]["t"].as_array().unwrap().len(), w["profile"]["v"].as_array().unwrap().len());
+
+    let o = solitary(&["simulate", "--balls", "30", "--n", "1.5", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(s["final_velocities"].as_array().unwrap().len(), 30);
+    assert_eq!(s["peak_times"].as_array().unwrap().len(), 30);
+    assert!(s["energy_error"].as_f64().unwrap().abs() < 1e-11);
+    assert!(s["delay"].as_f64().unwrap() > 0.0);
+
+    let o = solitary(&["eval", "--n", "1.5", "--order", "2", "--t", "0,1", "--format", "json"]);
+    let e: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v0 = e["v"][0].as_f64().unwrap();
+    let e2: f64 = 0.2;
+    let expected = (0.5 - e2 / 20.0 - 211.0 / 2100.0 * e2 * e2).exp();
+    assert!((v0 - expected).abs() < 1e-15, "{v0} vs {expected}");
+}
+
+#[test]
+fn numeric_bad_input_is_refused_cleanly() {
+    let cases: &[&[&str]] = &[
+        &["eval", "--n", "1", "--t", "0"],
+        &["eval", "--n", "0.5", "--t", "0"],
+        &["eval", "--n", "nan", "--t", "0"],
+        &["eval", "--n", "1.5", "--t", "2:1:0.1"],
+        &["eval", "--n", "1.5", "--t", "0:1:0"],
+        &["eval", "--n", "1.5", "--t", "0:1:-0.5"],
+        &["eval", "--n", "1.5", "--t", ""],
+        &["eval", "--n", "1.5", "--t", "0", "--delay", "-2"],
+        &["wave", "--n", "1"],
+        &["wave", "--n", "inf"],
+        &["simulate", "--balls", "1"],
+        &["simulate", "--n", "0.9"],
+        &["simulate", "--tol", "0"],
+        &["simulate", "--tol", "1.5"],
+        &["simulate", "--striker", "-1"],
+        &["validate", "--orders", "3..1"],
+        &["validate", "--n", "1"],
+        &["tail", "--n", "-2"],
+    ];
+    for args in cases {
+        let o = solitary(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        let err = stderr(&o);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+    }
+    // A truncation whose exponent turns upward: a clear error, not inf in the output.
+    let o = solitary(&["eval", "--n", "1.5", "--order", "3", "--t", "0:200:50"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("positive leading coefficient"), "{}", stderr(&o));
+}
+
+#[test]
+fn validate_sweep_passes() {
+    let o = solitary(&["validate", "--n", "1.5", "--orders", "0..4", "--sweep", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["passed"], true);
+    assert_eq!(v["sweep"]["rows"].as_array().unwrap().len(), 5);
+}

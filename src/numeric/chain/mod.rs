@@ -20,14 +20,23 @@
 //! integration restarts exactly there with that contact switched, so no step ever spans a
 //! change of the force law. The time of each ball's velocity maximum is an event too.
 //!
+//! Far behind the wave the exact compressions decay to nothing, but the computed ones stop
+//! at the level of the integration error (errors there are absolute, Appendix A), and such
+//! a contact may never open. Once both its balls have passed their peak and its compression
+//! is below the absolute tolerance, a contact is therefore opened (and closes again only if
+//! its compression climbs back above that level). This drops a force below
+//! `tolerance^n`, which is noise, and lets the work of each step follow the wave instead of
+//! growing with the length of the chain.
+//!
 //! ```
 //! use solitary::numeric::chain::{simulate, ChainConfig, Observe};
 //!
-//! let config = ChainConfig { balls: 20, ..ChainConfig::default() };
+//! let config = ChainConfig { balls: 30, ..ChainConfig::default() };
 //! let run = simulate(&config, &Observe::default())?;
 //! // The striker rebounds, the last ball leaves with most of the energy.
-//! assert!(run.final_velocities[0] < 0.0 && run.final_velocities[19] > 0.9);
+//! assert!(run.final_velocities[0] < 0.0 && run.final_velocities[29] > 0.9);
 //! assert!(run.energy_error.abs() < 1e-12);
+//! // Balls 8 to 23 are far enough from the ends for the wave to be steady.
 //! let delay = run.delay.expect("the wave has a steady part");
 //! assert!(delay.spread < 1e-3 * delay.mean);
 //! # Ok::<(), solitary::error::Error>(())
@@ -44,11 +53,12 @@ mod tests;
 use serde::Serialize;
 
 use crate::error::{Error, Result};
+use model::Chain;
 use run::{Plan, Record};
 
-/// The default integration tolerance: tight enough that the 100-ball chain conserves energy
-/// to about `1e-14`.
-pub const DEFAULT_TOLERANCE: f64 = 1e-13;
+/// The default integration tolerance: the 100-ball chain then conserves energy to about
+/// `5e-14` (the error grows in proportion to the tolerance).
+pub const DEFAULT_TOLERANCE: f64 = 1e-14;
 /// Below this a double-precision integration cannot meet its tolerance.
 pub const MIN_TOLERANCE: f64 = 1e-15;
 /// The longest chain accepted (memory and run time grow with it).
@@ -63,14 +73,21 @@ pub struct ChainConfig {
     pub exponent: f64,
     /// Initial velocity of the first ball, positive.
     pub striker_velocity: f64,
-    /// Relative and absolute tolerance of the integration, in `[MIN_TOLERANCE, 1)`.
+    /// Tolerance of the integration, in `[MIN_TOLERANCE, 1)`: relative, and absolute in units
+    /// of the smaller of the striker velocity and the compression that would store all its
+    /// energy in one contact, `((n+1) v^2 / 2)^(1/(n+1))`.
     pub tolerance: f64,
 }
 
 impl Default for ChainConfig {
     /// The paper's run: 100 Hertzian balls struck at unit speed.
     fn default() -> ChainConfig {
-        ChainConfig { balls: 100, exponent: 1.5, striker_velocity: 1.0, tolerance: DEFAULT_TOLERANCE }
+        ChainConfig {
+            balls: 100,
+            exponent: 1.5,
+            striker_velocity: 1.0,
+            tolerance: DEFAULT_TOLERANCE,
+        }
     }
 }
 
@@ -79,19 +96,34 @@ impl ChainConfig {
     pub fn validate(&self) -> Result<()> {
         let bad = |message: String| Err(Error::InvalidInput(message));
         if self.balls < 2 {
-            return bad(format!("a chain needs at least 2 balls (got {})", self.balls));
+            return bad(format!(
+                "a chain needs at least 2 balls (got {})",
+                self.balls
+            ));
         }
         if self.balls > MAX_BALLS {
-            return bad(format!("at most {MAX_BALLS} balls are supported (got {})", self.balls));
+            return bad(format!(
+                "at most {MAX_BALLS} balls are supported (got {})",
+                self.balls
+            ));
         }
         if !(self.exponent > 1.0 && self.exponent.is_finite()) {
-            return bad(format!("the force exponent n must be a finite number greater than 1 (got {})", self.exponent));
+            return bad(format!(
+                "the force exponent n must be a finite number greater than 1 (got {})",
+                self.exponent
+            ));
         }
         if !(self.striker_velocity > 0.0 && self.striker_velocity.is_finite()) {
-            return bad(format!("the striker velocity must be a finite positive number (got {})", self.striker_velocity));
+            return bad(format!(
+                "the striker velocity must be a finite positive number (got {})",
+                self.striker_velocity
+            ));
         }
         if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return bad(format!("the tolerance must lie between 0 and 1 (got {})", self.tolerance));
+            return bad(format!(
+                "the tolerance must lie between 0 and 1 (got {})",
+                self.tolerance
+            ));
         }
         if self.tolerance < MIN_TOLERANCE {
             return bad(format!(
@@ -118,13 +150,20 @@ pub struct Observe {
 
 impl Observe {
     fn validate(&self, balls: usize) -> Result<()> {
-        for (what, times) in [("snapshot", &self.snapshot_times), ("series", &self.series_times)] {
+        for (what, times) in [
+            ("snapshot", &self.snapshot_times),
+            ("series", &self.series_times),
+        ] {
             if let Some(t) = times.iter().find(|t| !(**t >= 0.0 && t.is_finite())) {
-                return Err(Error::InvalidInput(format!("{what} times must be finite and not negative (got {t})")));
+                return Err(Error::InvalidInput(format!(
+                    "{what} times must be finite and not negative (got {t})"
+                )));
             }
         }
         if let Some(b) = self.series_balls.iter().find(|&&b| b == 0 || b > balls) {
-            return Err(Error::InvalidInput(format!("ball {b} is not in the chain of balls 1 to {balls}")));
+            return Err(Error::InvalidInput(format!(
+                "ball {b} is not in the chain of balls 1 to {balls}"
+            )));
         }
         Ok(())
     }
@@ -209,8 +248,12 @@ pub struct RunStats {
     pub rhs_evaluations: usize,
     /// Events located: contact switches and velocity peaks.
     pub events: usize,
+    /// Contacts that opened or closed as events of the motion.
     pub contact_openings: usize,
     pub contact_closings: usize,
+    /// Contacts behind the wave opened because their compression fell below what the
+    /// integration resolves (the absolute tolerance): see the module documentation.
+    pub unresolved_releases: usize,
 }
 
 /// A ball's velocity rescaled to the wave of unit delay; see [`unit_delay_profile`].
@@ -239,7 +282,7 @@ pub fn simulate(config: &ChainConfig, observe: &Observe) -> Result<ChainRun> {
         series_balls: &series_balls,
         series_times: &observe.series_times,
     };
-    let record = run::run(config, &plan)?;
+    let record = run::run(Chain::new(config.balls, config.exponent), config, &plan)?;
     let run = summarize(config, observe, record);
     check_finite(&run)?;
     Ok(run)
@@ -259,11 +302,16 @@ pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Resul
         )));
     }
     if let Some(bad) = s.iter().find(|s| !s.is_finite()) {
-        return Err(Error::InvalidInput(format!("profile samples must be finite (got s = {bad})")));
+        return Err(Error::InvalidInput(format!(
+            "profile samples must be finite (got s = {bad})"
+        )));
     }
     let first = simulate(config, &Observe::default())?;
     let delay = first.delay.ok_or_else(|| {
-        Error::InvalidInput(format!("a chain of {} balls is too short to measure the delay", config.balls))
+        Error::InvalidInput(format!(
+            "a chain of {} balls is too short to measure the delay",
+            config.balls
+        ))
     })?;
     let peak_time = first.peak_times[ball - 1]
         .ok_or_else(|| Error::Numeric(format!("ball {ball} has no velocity maximum")))?;
@@ -276,8 +324,12 @@ pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Resul
             -peak_time / b
         )));
     }
-    let plan = Plan { landings: &times, series_balls: &[], series_times: &[] };
-    let record = run::run(config, &plan)?;
+    let plan = Plan {
+        landings: &times,
+        series_balls: &[],
+        series_times: &[],
+    };
+    let record = run::run(Chain::new(config.balls, config.exponent), config, &plan)?;
     let n = config.exponent;
     let velocity_exponent = (n + 1.0) / (n - 1.0);
     let scale = b.powf(velocity_exponent);
@@ -287,7 +339,14 @@ pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Resul
             "the rescaled velocities overflow (delay {b} to the power {velocity_exponent})"
         )));
     }
-    Ok(Profile { ball, delay: b, peak_time, velocity_exponent, s: s.to_vec(), velocity })
+    Ok(Profile {
+        ball,
+        delay: b,
+        peak_time,
+        velocity_exponent,
+        s: s.to_vec(),
+        velocity,
+    })
 }
 
 /// Balls from a quarter to three quarters down the chain: far enough from the struck end
@@ -316,7 +375,11 @@ fn measure_delay(peak_times: &[Option<f64>]) -> Option<Delay> {
 }
 
 fn crest(velocities: &[f64]) -> usize {
-    let fastest = velocities.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |(i, _)| i);
+    let fastest = velocities
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0, |(i, _)| i);
     fastest + 1
 }
 
@@ -329,7 +392,11 @@ fn summarize(config: &ChainConfig, observe: &Observe, record: Record) -> ChainRu
         .snapshot_times
         .iter()
         .zip(record.landed)
-        .map(|(&time, velocities)| Snapshot { time, crest: crest(&velocities), velocities })
+        .map(|(&time, velocities)| Snapshot {
+            time,
+            crest: crest(&velocities),
+            velocities,
+        })
         .collect();
     let series = (!observe.series_balls.is_empty()).then(|| Series {
         times: observe.series_times.clone(),
@@ -356,16 +423,35 @@ fn summarize(config: &ChainConfig, observe: &Observe, record: Record) -> ChainRu
             events: record.stats.events,
             contact_openings: record.openings,
             contact_closings: record.closings,
+            unresolved_releases: record.releases,
         },
     }
 }
 
 /// The integrator never accepts a non-finite state, so this is a guard, not a filter.
 fn check_finite(run: &ChainRun) -> Result<()> {
-    let scalars = [run.final_time, run.energy_error, run.max_energy_drift, run.unspent_energy, run.momentum_error];
+    let scalars = [
+        run.final_time,
+        run.energy_error,
+        run.max_energy_drift,
+        run.unspent_energy,
+        run.momentum_error,
+    ];
     let finite = scalars.iter().all(|x| x.is_finite())
         && run.final_velocities.iter().all(|v| v.is_finite())
-        && run.snapshots.iter().all(|s| s.velocities.iter().all(|v| v.is_finite()))
-        && run.series.as_ref().is_none_or(|s| s.velocities.iter().flatten().all(|v| v.is_finite()));
-    if finite { Ok(()) } else { Err(Error::Numeric("the simulation produced non-finite values".to_string())) }
+        && run
+            .snapshots
+            .iter()
+            .all(|s| s.velocities.iter().all(|v| v.is_finite()))
+        && run
+            .series
+            .as_ref()
+            .is_none_or(|s| s.velocities.iter().flatten().all(|v| v.is_finite()));
+    if finite {
+        Ok(())
+    } else {
+        Err(Error::Numeric(
+            "the simulation produced non-finite values".to_string(),
+        ))
+    }
 }

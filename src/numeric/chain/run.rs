@@ -1,4 +1,4 @@
-//! One integration of the chain, from the impact until no contact can close again.
+//! One integration of the chain, from the impact until the wave has left it.
 
 use super::ChainConfig;
 use super::model::{Chain, Watch};
@@ -26,11 +26,14 @@ pub(super) struct Record {
     pub landed: Vec<Vec<f64>>,
     /// `series[b][i]`: ball `series_balls[b]` at `series_times[i]`.
     pub series: Vec<Vec<f64>>,
-    /// [`Chain::unspent_energy`] at the end, relative to the initial energy.
+    /// The exchangeable energy of [`Chain::energies`] at the end, relative to the initial
+    /// energy.
     pub unspent_energy: f64,
     pub stats: Stats,
     pub openings: usize,
     pub closings: usize,
+    /// Contacts opened by [`Chain::release_unresolved`].
+    pub releases: usize,
 }
 
 /// Indices of `times` in increasing order of time.
@@ -40,13 +43,19 @@ fn chronological(times: &[f64]) -> Vec<usize> {
     order
 }
 
-pub(super) fn run(config: &ChainConfig, plan: &Plan) -> Result<Record> {
-    let mut chain = Chain::new(config.balls, config.exponent);
+/// Integrates `chain` (fresh, as from [`Chain::new`] for `config`).
+pub(super) fn run(mut chain: Chain, config: &ChainConfig, plan: &Plan) -> Result<Record> {
     let y0 = chain.initial_state(config.striker_velocity);
-    let initial_energy = chain.energy(&y0);
+    let (initial_energy, _) = chain.energies(&y0);
+    // The tolerance is relative to the scales of the run: the striker velocity, and the
+    // compression that would hold all its energy in one contact.
+    let n = config.exponent;
+    let v0 = config.striker_velocity;
+    let compression = (0.5 * (n + 1.0) * v0 * v0).powf(1.0 / (n + 1.0));
+    let atol = config.tolerance * v0.min(compression);
     let options = Options {
         rtol: config.tolerance,
-        atol: config.tolerance,
+        atol,
         // About 20 steps per ball are needed; this only stops a run that cannot finish.
         max_steps: 100_000 + 10_000 * config.balls,
         ..Options::default()
@@ -67,18 +76,23 @@ pub(super) fn run(config: &ChainConfig, plan: &Plan) -> Result<Record> {
         stats: Stats::default(),
         openings: 0,
         closings: 0,
+        releases: 0,
     };
     let (mut next_landing, mut next_sample) = (0, 0);
     let mut hits: Vec<EventHit> = Vec::with_capacity(chain.event_count());
     loop {
-        let target = landing_order.get(next_landing).map_or(f64::INFINITY, |&i| plan.landings[i]);
+        let target = landing_order
+            .get(next_landing)
+            .map_or(f64::INFINITY, |&i| plan.landings[i]);
         let outcome = solver.advance(&mut chain, target)?;
         let t = solver.t();
         hits.clear();
         hits.extend_from_slice(solver.events());
 
         let peaks_here = hits.iter().any(|hit| !hit.terminal);
-        let samples_here = series_order.get(next_sample).is_some_and(|&i| plan.series_times[i] <= t);
+        let samples_here = series_order
+            .get(next_sample)
+            .is_some_and(|&i| plan.series_times[i] <= t);
         if peaks_here || samples_here {
             // Before any contact switches: the dense output belongs to the step just taken.
             let dense = solver.dense(&mut chain);
@@ -113,28 +127,34 @@ pub(super) fn run(config: &ChainConfig, plan: &Plan) -> Result<Record> {
                     }
                 }
             }
+        }
+        let released = chain.release_unresolved(solver.state(), &record.peaks, atol);
+        record.releases += released;
+        if outcome == Advance::Stopped || released > 0 {
             solver.system_changed(&mut chain)?;
         }
 
         let y = solver.state();
-        let drift = (chain.energy(y) - initial_energy).abs() / initial_energy;
-        record.max_energy_drift = record.max_energy_drift.max(drift);
+        let (energy, unspent) = chain.energies(y);
+        record.max_energy_drift = record
+            .max_energy_drift
+            .max((energy - initial_energy).abs() / initial_energy);
         while let Some(&i) = landing_order.get(next_landing) {
             if plan.landings[i] != t {
                 break;
             }
-            record.landed[i] = chain.velocities(y).to_vec();
+            record.landed[i] = chain.velocities(y);
             next_landing += 1;
         }
-        if chain.unspent_energy(y) <= config.tolerance * initial_energy {
-            record.unspent_energy = chain.unspent_energy(y) / initial_energy;
+        if unspent <= config.tolerance * initial_energy {
+            record.unspent_energy = unspent / initial_energy;
             break;
         }
     }
 
     // From here on every ball flies freely: later requests see the final velocities.
     let y = solver.state();
-    let final_velocities = chain.velocities(y).to_vec();
+    let final_velocities = chain.velocities(y);
     for &i in &landing_order[next_landing..] {
         record.landed[i] = final_velocities.clone();
     }

@@ -45,8 +45,15 @@ impl<'a> DenseOutput<'a> {
     ///
     /// `t` should lie in `[start, end]`; outside it the polynomial extrapolates.
     pub fn at(&self, t: f64) -> DenseState<'a> {
-        let s = if self.h == 0.0 { 0.0 } else { (t - self.t0) / self.h };
-        DenseState { s, coeffs: self.coeffs }
+        let s = if self.h == 0.0 {
+            0.0
+        } else {
+            (t - self.t0) / self.h
+        };
+        DenseState {
+            s,
+            coeffs: self.coeffs,
+        }
     }
 
     /// Component `i` at time `t`.

@@ -36,10 +36,18 @@
 //! terminal event the step is redone so that it ends exactly at the event time (the state
 //! there is an integrated one, not an interpolated one) and [`Advance::Stopped`] is returned:
 //! the caller may stop, or change its system (for example switch to another right-hand
-//! side) and call [`Dop853::system_changed`] before advancing again. A function that has
-//! just fired is not reported again until it has been seen on the far side of zero, so a
-//! root cannot be found twice. As with any such scheme, two roots of one function inside a
-//! single step cancel out and go unseen.
+//! side) and call [`Dop853::system_changed`] before advancing again, after which every
+//! function is watched from its new value. If it carries on unchanged, a function that has
+//! just fired but lies, by a rounding, still on its old side at the stop is not reported
+//! again, so a root is never found twice. As with any such scheme, two roots of one
+//! function inside a single step cancel out and go unseen.
+//!
+//! # Windows
+//!
+//! A system whose activity is confined to part of its state (a wave in a long chain) can
+//! name, before each step, the range of components that change non-trivially
+//! ([`System::window`]); the others must have constant derivatives over the step. Those are
+//! advanced linearly and all stages are spent on the window.
 //!
 //! # Step-size control
 //!
@@ -57,6 +65,8 @@ mod tableau;
 mod tests;
 
 pub use dense::{DenseOutput, DenseState};
+
+use std::ops::Range;
 
 use crate::error::{Error, Result};
 use tableau::{A, A_EXTRA, ALL_STAGES, B, B3, C, C_EXTRA, D, DENSE_TERMS, E5, FSAL, STAGES};
@@ -130,6 +140,22 @@ pub trait System {
     /// the step fail and be retried smaller.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
 
+    /// The components that may change non-trivially during a step from `(t, y)`; the
+    /// default is all of them. Every component outside the range must have a derivative
+    /// that stays constant over the step (zero, typically), and the derivatives inside must
+    /// not depend on outside components that change. The integrator then advances the
+    /// outside ones linearly and spends its stages on the window alone, which for a wave
+    /// crossing a long chain is most of the work saved.
+    fn window(&mut self, _t: f64, y: &[f64]) -> Range<usize> {
+        0..y.len()
+    }
+
+    /// Like [`System::rhs`], but only `dy[window]` is read afterwards (what lies outside may
+    /// be left untouched). `window` is the last one returned by [`System::window`].
+    fn rhs_window(&mut self, t: f64, y: &[f64], dy: &mut [f64], _window: Range<usize>) {
+        self.rhs(t, y, dy)
+    }
+
     /// Number of event functions; it must not change during an integration.
     fn event_count(&self) -> usize {
         0
@@ -138,13 +164,24 @@ pub trait System {
     /// How event `k` is watched. It may change when the system does (between
     /// [`Dop853::advance`] calls, announced by [`Dop853::system_changed`]).
     fn event_kind(&self, _k: usize) -> EventKind {
-        EventKind { direction: Direction::Either, terminal: false }
+        EventKind {
+            direction: Direction::Either,
+            terminal: false,
+        }
     }
 
     /// The value of event function `k` at `(t, y)`. It is called on stored states and on
     /// the dense output, so it should read only the components it needs.
     fn event_value<V: StateView + ?Sized>(&self, _k: usize, _t: f64, _y: &V) -> f64 {
         0.0
+    }
+
+    /// All event values at a stored state, into `out` (of length [`System::event_count`]).
+    /// Called at the end of every step; override it when the functions share work.
+    fn event_values(&self, t: f64, y: &[f64], out: &mut [f64]) {
+        for (k, g) in out.iter_mut().enumerate() {
+            *g = self.event_value(k, t, y);
+        }
     }
 }
 
@@ -171,7 +208,13 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Options {
-        Options { rtol: 1e-10, atol: 1e-10, initial_step: None, max_step: f64::INFINITY, max_steps: 1_000_000 }
+        Options {
+            rtol: 1e-10,
+            atol: 1e-10,
+            initial_step: None,
+            max_step: f64::INFINITY,
+            max_steps: 1_000_000,
+        }
     }
 }
 
@@ -187,13 +230,20 @@ impl Options {
         if let Some(h) = self.initial_step
             && !positive(h)
         {
-            return Err(Error::InvalidInput(format!("the initial step must be positive and finite (got {h})")));
+            return Err(Error::InvalidInput(format!(
+                "the initial step must be positive and finite (got {h})"
+            )));
         }
-        if !(self.max_step > 0.0) {
-            return Err(Error::InvalidInput(format!("the largest step must be positive (got {})", self.max_step)));
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
+            return Err(Error::InvalidInput(format!(
+                "the largest step must be positive (got {})",
+                self.max_step
+            )));
         }
         if self.max_steps == 0 {
-            return Err(Error::InvalidInput("at least one step must be allowed".to_string()));
+            return Err(Error::InvalidInput(
+                "at least one step must be allowed".to_string(),
+            ));
         }
         Ok(())
     }
@@ -244,6 +294,11 @@ pub struct Dop853 {
     t: f64,
     /// Next step to try.
     h: f64,
+    /// The components integrated in the current step (see [`System::window`]).
+    window: Range<usize>,
+    /// Whether the CPU has AVX2, detected once.
+    #[cfg(target_arch = "x86_64")]
+    wide: bool,
     y_prev: Vec<f64>,
     y: Vec<f64>,
     trial: Vec<f64>,
@@ -269,10 +324,14 @@ impl Dop853 {
     pub fn new<S: System>(sys: &mut S, t0: f64, y0: &[f64], options: Options) -> Result<Dop853> {
         options.validate()?;
         if y0.is_empty() {
-            return Err(Error::InvalidInput("the initial state must have at least one component".to_string()));
+            return Err(Error::InvalidInput(
+                "the initial state must have at least one component".to_string(),
+            ));
         }
         if !t0.is_finite() || y0.iter().any(|y| !y.is_finite()) {
-            return Err(Error::InvalidInput("the initial time and state must be finite".to_string()));
+            return Err(Error::InvalidInput(
+                "the initial time and state must be finite".to_string(),
+            ));
         }
         let dim = y0.len();
         let events = sys.event_count();
@@ -282,6 +341,9 @@ impl Dop853 {
             t_prev: t0,
             t: t0,
             h: 0.0,
+            window: 0..dim,
+            #[cfg(target_arch = "x86_64")]
+            wide: std::arch::is_x86_feature_detected!("avx2"),
             y_prev: y0.to_vec(),
             y: y0.to_vec(),
             trial: vec![0.0; dim],
@@ -348,12 +410,20 @@ impl Dop853 {
         }
         let reached = self.step(sys, t_end)?;
         if self.g.is_empty() {
-            return Ok(if reached { Advance::Reached } else { Advance::Stepped });
+            return Ok(if reached {
+                Advance::Reached
+            } else {
+                Advance::Stepped
+            });
         }
         if self.locate_events(sys)? {
             return Ok(Advance::Stopped);
         }
-        Ok(if reached { Advance::Reached } else { Advance::Stepped })
+        Ok(if reached {
+            Advance::Reached
+        } else {
+            Advance::Stepped
+        })
     }
 
     /// Tells the integrator that the system changed at the current point (after
@@ -384,14 +454,15 @@ impl Dop853 {
         sys.rhs(self.t, &self.y, f);
         self.stats.rhs_evaluations += 1;
         if f.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Numeric(format!("the right-hand side is not finite at t = {}", self.t)));
+            return Err(Error::Numeric(format!(
+                "the right-hand side is not finite at t = {}",
+                self.t
+            )));
         }
         let events = sys.event_count();
         self.g.resize(events, 0.0);
         self.g_new.resize(events, 0.0);
-        for (k, g) in self.g.iter_mut().enumerate() {
-            *g = sys.event_value(k, self.t, &self.y[..]);
-        }
+        sys.event_values(self.t, &self.y, &mut self.g);
         Ok(())
     }
 
@@ -410,27 +481,35 @@ impl Dop853 {
     /// estimated second derivative.
     fn initial_step<S: System>(&mut self, sys: &mut S) -> f64 {
         let dim = self.dim;
-        let Options { rtol, atol, max_step, .. } = self.options;
+        let Options {
+            rtol,
+            atol,
+            max_step,
+            ..
+        } = self.options;
         let (f0, rest) = self.k.split_at_mut(dim);
         let f1 = &mut rest[..dim];
+        let scale = |y: f64| atol + rtol * y.abs();
         let mut d0: f64 = 0.0;
         let mut d1: f64 = 0.0;
-        for i in 0..dim {
-            let scale = atol + rtol * self.y[i].abs();
-            d0 = d0.max(self.y[i].abs() / scale);
-            d1 = d1.max(f0[i].abs() / scale);
+        for (&y, &f) in self.y.iter().zip(f0.iter()) {
+            d0 = d0.max(y.abs() / scale(y));
+            d1 = d1.max(f.abs() / scale(y));
         }
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         let h0 = h0.min(max_step);
-        for i in 0..dim {
-            self.trial[i] = self.y[i] + h0 * f0[i];
+        for ((euler, &y), &f) in self.trial.iter_mut().zip(&self.y).zip(f0.iter()) {
+            *euler = y + h0 * f;
         }
         sys.rhs(self.t + h0, &self.trial, f1);
         self.stats.rhs_evaluations += 1;
         let mut d2: f64 = 0.0;
-        for i in 0..dim {
-            let scale = atol + rtol * self.y[i].abs();
-            d2 = d2.max((f1[i] - f0[i]).abs() / scale);
+        for ((&y, &a), &b) in self.y.iter().zip(f0.iter()).zip(f1.iter()) {
+            d2 = d2.max((b - a).abs() / scale(y));
         }
         let d2 = d2 / h0;
         let h1 = if !d2.is_finite() {
@@ -450,6 +529,10 @@ impl Dop853 {
         self.k.copy_within(FSAL * dim..(FSAL + 1) * dim, 0);
         std::mem::swap(&mut self.y_prev, &mut self.y);
         let t0 = self.t;
+        let window = sys.window(t0, &self.y_prev);
+        self.window = window.start.min(dim)..window.end.min(dim).max(window.start.min(dim));
+        // Outside the window the stages see the values at the start of the step.
+        self.stage.copy_from_slice(&self.y_prev);
         let mut after_rejection = false;
         loop {
             let mut h = self.h.min(self.options.max_step);
@@ -458,7 +541,7 @@ impl Dop853 {
                 h = t_end - t0;
             }
             let out_of_steps = self.stats.steps + self.stats.rejected >= self.options.max_steps;
-            if out_of_steps || !(h >= MIN_STEP_RELATIVE * t0.abs()) || t0 + h == t0 {
+            if out_of_steps || h.is_nan() || h < MIN_STEP_RELATIVE * t0.abs() || t0 + h == t0 {
                 // Leave the integrator at the start of the failed step.
                 std::mem::swap(&mut self.y_prev, &mut self.y);
                 let why = if out_of_steps {
@@ -466,18 +549,27 @@ impl Dop853 {
                 } else {
                     String::new()
                 };
-                return Err(Error::Numeric(format!("the integrator could not meet the tolerance at t = {t0}{why}")));
+                return Err(Error::Numeric(format!(
+                    "the integrator could not meet the tolerance at t = {t0}{why}"
+                )));
             }
             let err = self.attempt(sys, t0, h);
             // `err <= 1.0` is false for NaN too.
             if err <= 1.0 {
-                let shrink = (err.powf(ERROR_EXPONENT) / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MIN_GROWTH);
+                let shrink =
+                    (err.powf(ERROR_EXPONENT) / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MIN_GROWTH);
                 let mut h_next = h / shrink;
                 if after_rejection {
                     h_next = h_next.min(h);
                 }
                 let t1 = if landing { t_end } else { t0 + h };
-                sys.rhs(t1, &self.trial, &mut self.k[FSAL * dim..(FSAL + 1) * dim]);
+                let w = self.window.clone();
+                let (k0, rest) = self.k.split_at_mut(dim);
+                let f1 = &mut rest[(FSAL - 1) * dim..FSAL * dim];
+                sys.rhs_window(t1, &self.trial, f1, w.clone());
+                // Outside the window the derivative is constant by contract.
+                f1[..w.start].copy_from_slice(&k0[..w.start]);
+                f1[w.end..].copy_from_slice(&k0[w.end..]);
                 self.stats.rhs_evaluations += 1;
                 std::mem::swap(&mut self.y, &mut self.trial);
                 self.t_prev = t0;
@@ -490,7 +582,11 @@ impl Dop853 {
             }
             after_rejection = true;
             self.stats.rejected += 1;
-            let shrink = if err.is_finite() { err.powf(ERROR_EXPONENT) / SAFETY } else { f64::INFINITY };
+            let shrink = if err.is_finite() {
+                err.powf(ERROR_EXPONENT) / SAFETY
+            } else {
+                f64::INFINITY
+            };
             self.h = h / shrink.min(1.0 / MIN_GROWTH);
         }
     }
@@ -499,32 +595,68 @@ impl Dop853 {
     /// `f(t0, y_prev)`), puts the 8th-order result in `trial` and returns the scaled error
     /// estimate (infinite if the result is not finite).
     fn attempt<S: System>(&mut self, sys: &mut S, t0: f64, h: f64) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only where the CPU reported AVX2 at run time.
+            return unsafe { self.attempt_avx2(sys, t0, h) };
+        }
+        self.attempt_portable(sys, t0, h)
+    }
+
+    /// The same code compiled for 4-wide vectors. Without contraction into fused
+    /// multiply-adds (Rust never contracts), the results are bit-for-bit those of the
+    /// portable version.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn attempt_avx2<S: System>(&mut self, sys: &mut S, t0: f64, h: f64) -> f64 {
+        self.attempt_portable(sys, t0, h)
+    }
+
+    #[inline(always)]
+    fn attempt_portable<S: System>(&mut self, sys: &mut S, t0: f64, h: f64) -> f64 {
         let dim = self.dim;
+        let w = self.window.clone();
         for s in 1..STAGES {
             let (done, rest) = self.k.split_at_mut(s * dim);
-            combine(&mut self.stage, &self.y_prev, h, A[s], done, dim);
-            sys.rhs(t0 + C[s] * h, &self.stage, &mut rest[..dim]);
+            combine(&mut self.stage, &self.y_prev, h, A[s], done, dim, w.clone());
+            sys.rhs_window(t0 + C[s] * h, &self.stage, &mut rest[..dim], w.clone());
         }
         self.stats.rhs_evaluations += STAGES - 1;
         let Options { rtol, atol, .. } = self.options;
-        let mut err5: f64 = 0.0;
-        let mut err3: f64 = 0.0;
         let mut finite = true;
-        for i in 0..dim {
+        let len = w.len();
+        let (steps, spare) = self.k.split_at_mut((FSAL + 1) * dim);
+        let ks: [&[f64]; STAGES] = std::array::from_fn(|j| &steps[j * dim + w.start..][..len]);
+        let y0s = &self.y_prev[w.clone()];
+        let trial = &mut self.trial[w.clone()];
+        // The scaled error estimates per component go into the two free stage slots (the
+        // extra dense-output stages are computed only after a step is accepted), so that
+        // this loop has no reduction in it and vectorizes.
+        let (e5s, e3s) = spare[..2 * dim].split_at_mut(dim);
+        let (e5s, e3s) = (&mut e5s[..len], &mut e3s[..len]);
+        for i in 0..len {
             let (mut sum8, mut sum5, mut sum3) = (0.0, 0.0, 0.0);
             for j in 0..STAGES {
-                let kj = self.k[j * dim + i];
+                let kj = ks[j][i];
                 sum8 += B[j] * kj;
                 sum5 += E5[j] * kj;
                 sum3 += B3[j] * kj;
             }
-            let y0 = self.y_prev[i];
+            let y0 = y0s[i];
             let y1 = y0 + h * sum8;
+            trial[i] = y1;
+            let inverse_scale = 1.0 / (atol + rtol * y0.abs().max(y1.abs()));
+            e5s[i] = sum5.abs() * inverse_scale;
+            e3s[i] = (sum8 - sum3).abs() * inverse_scale;
+        }
+        finite &= trial.iter().all(|y| y.is_finite());
+        let err5 = e5s.iter().fold(0.0, |m: f64, &e| m.max(e));
+        let err3 = e3s.iter().fold(0.0, |m: f64, &e| m.max(e));
+        // Constant derivatives make the outside exact: no error to estimate there.
+        for i in (0..w.start).chain(w.end..dim) {
+            let y1 = self.y_prev[i] + h * self.k[i];
             self.trial[i] = y1;
             finite &= y1.is_finite();
-            let scale = atol + rtol * y0.abs().max(y1.abs());
-            err5 = err5.max(sum5.abs() / scale);
-            err3 = err3.max((sum8 - sum3).abs() / scale);
         }
         if !finite {
             return f64::INFINITY;
@@ -532,17 +664,28 @@ impl Dop853 {
         // Hairer's blend: behaves like the 5th-order estimate, but is damped where the
         // 3rd-order one shows it to be unreliably small.
         let denominator = (err5 * err5 + THIRD_ORDER_WEIGHT * err3 * err3).sqrt();
-        if denominator == 0.0 { 0.0 } else { h * err5 * err5 / denominator }
+        if denominator == 0.0 {
+            0.0
+        } else {
+            h * err5 * err5 / denominator
+        }
     }
 
     /// Looks for sign changes of the event functions over the last step, locates them, and
     /// at the first terminal one cuts the step short. Returns whether it did.
     fn locate_events<S: System>(&mut self, sys: &mut S) -> Result<bool> {
-        for (k, g) in self.g_new.iter_mut().enumerate() {
-            *g = sys.event_value(k, self.t, &self.y[..]);
+        sys.event_values(self.t, &self.y, &mut self.g_new);
+        let crossed = |sys: &S, before: f64, after: f64, k: usize| {
+            // Most functions keep their sign; ask for the direction only when one did not.
+            let kept =
+                before == 0.0 || (before > 0.0 && after > 0.0) || (before < 0.0 && after < 0.0);
+            !kept && sys.event_kind(k).direction.crossed(before, after)
+        };
+        let mut any = false;
+        for (k, (&before, &after)) in self.g.iter().zip(&self.g_new).enumerate() {
+            any |= crossed(sys, before, after, k);
         }
-        let crossed = |sys: &S, g: &[f64], g_new: &[f64], k: usize| sys.event_kind(k).direction.crossed(g[k], g_new[k]);
-        if !(0..self.g.len()).any(|k| crossed(sys, &self.g, &self.g_new, k)) {
+        if !any {
             std::mem::swap(&mut self.g, &mut self.g_new);
             return Ok(false);
         }
@@ -551,12 +694,16 @@ impl Dop853 {
         let tol = ROOT_ULPS * f64::EPSILON * t0.abs().max(t1.abs());
         let dense = DenseOutput::new(self.dense_t0, self.dense_h, self.dense_end, &self.dense);
         for k in 0..self.g.len() {
-            if !crossed(sys, &self.g, &self.g_new, k) {
+            if !crossed(sys, self.g[k], self.g_new[k], k) {
                 continue;
             }
             let value = |t: f64| sys.event_value(k, t, &dense.at(t));
             let t = root::brent(value, t0, t1, self.g[k], self.g_new[k], tol);
-            self.hits.push(EventHit { index: k, t, terminal: sys.event_kind(k).terminal });
+            self.hits.push(EventHit {
+                index: k,
+                t,
+                terminal: sys.event_kind(k).terminal,
+            });
         }
         self.hits.sort_by(|a, b| a.t.total_cmp(&b.t));
         self.stats.events += self.hits.len();
@@ -565,13 +712,15 @@ impl Dop853 {
             return Ok(false);
         };
         // Whatever lies beyond the stop belongs to a trajectory that may now change.
-        let dropped = self.hits.iter().filter(|hit| hit.t > stop + 2.0 * tol).count();
+        let dropped = self
+            .hits
+            .iter()
+            .filter(|hit| hit.t > stop + 2.0 * tol)
+            .count();
         self.hits.truncate(self.hits.len() - dropped);
         self.stats.events -= dropped;
         self.stop_at(sys, stop)?;
-        for (k, g) in self.g_new.iter_mut().enumerate() {
-            *g = sys.event_value(k, self.t, &self.y[..]);
-        }
+        sys.event_values(self.t, &self.y, &mut self.g_new);
         // A function placed at the stop but still (by a rounding) on its old side would be
         // found again at once: mark it as just fired instead.
         for hit in &self.hits {
@@ -591,7 +740,7 @@ impl Dop853 {
         let proposal = self.h;
         let t0 = self.t_prev;
         let h = stop - t0;
-        if !(h >= MIN_STEP_RELATIVE * t0.abs()) || t0 + h == t0 {
+        if h.is_nan() || h < MIN_STEP_RELATIVE * t0.abs() || t0 + h == t0 {
             // Too close to the start to take a step: the interpolant is exact enough, and
             // the dense output of the whole step stays valid up to `stop`.
             let dense = DenseOutput::new(self.dense_t0, self.dense_h, self.dense_end, &self.dense);
@@ -620,11 +769,12 @@ impl Dop853 {
         let dim = self.dim;
         let t0 = self.t_prev;
         let h = self.t - t0;
+        let w = self.window.clone();
         for (e, (&row, &c)) in A_EXTRA.iter().zip(&C_EXTRA).enumerate() {
             let s = FSAL + 1 + e;
             let (done, rest) = self.k.split_at_mut(s * dim);
-            combine(&mut self.stage, &self.y_prev, h, row, done, dim);
-            sys.rhs(t0 + c * h, &self.stage, &mut rest[..dim]);
+            combine(&mut self.stage, &self.y_prev, h, row, done, dim, w.clone());
+            sys.rhs_window(t0 + c * h, &self.stage, &mut rest[..dim], w.clone());
         }
         self.stats.rhs_evaluations += A_EXTRA.len();
         let k = &self.k;
@@ -637,10 +787,19 @@ impl Dop853 {
             p[1] = diff;
             p[2] = first;
             p[3] = diff - h * k[FSAL * dim + i] - first;
+            // Linear outside the window, whose inner stages were never computed.
+            p[4..].fill(0.0);
+        }
+        let len = w.len();
+        let ks: [&[f64]; ALL_STAGES] = std::array::from_fn(|j| &k[j * dim + w.start..][..len]);
+        for (i, p) in self.dense[w.start * DENSE_TERMS..w.end * DENSE_TERMS]
+            .chunks_exact_mut(DENSE_TERMS)
+            .enumerate()
+        {
             for (r, row) in D.iter().enumerate() {
                 let mut sum = 0.0;
-                for (j, &d) in row.iter().enumerate() {
-                    sum += d * k[j * dim + i];
+                for j in 0..ALL_STAGES {
+                    sum += row[j] * ks[j][i];
                 }
                 p[4 + r] = h * sum;
             }
@@ -650,18 +809,51 @@ impl Dop853 {
     }
 }
 
-/// `out = y0 + h * sum_j row[j] * k[j]`, accumulating the increment before adding it so that
-/// a small increment to a large value is rounded once.
-fn combine(out: &mut [f64], y0: &[f64], h: f64, row: &[f64], k: &[f64], dim: usize) {
-    out.fill(0.0);
-    for (j, &a) in row.iter().enumerate() {
-        if a != 0.0 {
-            for (o, &kj) in out.iter_mut().zip(&k[j * dim..(j + 1) * dim]) {
-                *o += a * kj;
+/// `out = y0 + h * sum_j row[j] * k[j]` over `window`, accumulating the increment before
+/// adding it so that a small increment to a large value is rounded once.
+#[inline(always)]
+fn combine(
+    out: &mut [f64],
+    y0: &[f64],
+    h: f64,
+    row: &[f64],
+    k: &[f64],
+    dim: usize,
+    window: Range<usize>,
+) {
+    // One pass per stage with the row length known at compile time, so that the sum over
+    // stages stays in registers.
+    macro_rules! by_length {
+        ($($n:literal)*) => {
+            match row.len() {
+                $($n => combine_fixed::<$n>(out, y0, h, row, k, dim, window),)*
+                _ => unreachable!("DOP853 rows have 1 to 15 entries"),
             }
-        }
+        };
     }
-    for (o, &y) in out.iter_mut().zip(y0) {
-        *o = y + h * *o;
+    by_length!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15)
+}
+
+#[inline(always)]
+fn combine_fixed<const S: usize>(
+    out: &mut [f64],
+    y0: &[f64],
+    h: f64,
+    row: &[f64],
+    k: &[f64],
+    dim: usize,
+    window: Range<usize>,
+) {
+    let len = window.len();
+    let row: [f64; S] = std::array::from_fn(|j| row[j]);
+    let ks: [&[f64]; S] = std::array::from_fn(|j| &k[j * dim + window.start..][..len]);
+    let out = &mut out[window.clone()];
+    let y0 = &y0[window];
+    for i in 0..len {
+        let mut sum = 0.0;
+        for j in 0..S {
+            sum += row[j] * ks[j][i];
+        }
+        out[i] = y0[i] + h * sum;
     }
 }

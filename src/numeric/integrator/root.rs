@@ -9,7 +9,14 @@ const MAX_EVALUATIONS: usize = 200;
 ///
 /// Returns the end of the final bracket on the side of `b`'s sign: a point at which `g` has
 /// already changed sign (or is zero), so that a caller stopping there is past the crossing.
-pub(super) fn brent(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, ga: f64, gb: f64, tol: f64) -> f64 {
+pub(super) fn brent(
+    mut g: impl FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    ga: f64,
+    gb: f64,
+    tol: f64,
+) -> f64 {
     if gb == 0.0 {
         return b;
     }
@@ -78,7 +85,11 @@ pub(super) fn brent(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, ga: f64, gb: 
         b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
         fb = g(b);
     }
-    if fb == 0.0 || fb.is_sign_positive() == after_sign { b } else { c }
+    if fb == 0.0 || fb.is_sign_positive() == after_sign {
+        b
+    } else {
+        c
+    }
 }
 
 #[cfg(test)]

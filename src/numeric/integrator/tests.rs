@@ -51,23 +51,31 @@ fn tree_conditions_up_to_order_eight() {
     // sum_i b_i c_i^p (sum_j a_ij c_j^q) = 1 / ((q+1)(p+q+2)) for trees of order p+q+2 <= 8.
     for q in 0..7 {
         for p in 0..(7 - q) {
-            let lhs = weigh(&B, |i| C[i].powi(p as i32) * apply_a(i, &|j| C[j].powi(q as i32)));
-            let exact = 1.0 / ((q as f64 + 1.0) * (p + q) as f64 + 2.0 * (q as f64 + 1.0));
-            assert!((lhs - exact).abs() < EXACT, "p = {p}, q = {q}: {lhs} vs {exact}");
+            let lhs = weigh(&B, |i| C[i].powi(p) * apply_a(i, &|j| C[j].powi(q)));
+            let exact = 1.0 / ((q + 1) * (p + q + 2)) as f64;
+            assert!(
+                (lhs - exact).abs() < EXACT,
+                "p = {p}, q = {q}: {lhs} vs {exact}"
+            );
         }
     }
-    // The tall trees sum b_i a_ij a_jk c_k^q = 1/((q+1)(q+2)(q+3)) and the order-4 bushy
-    // one sum b_i a_ij c_j a_jk c_k = 1/... checked through nested sums.
+    // The tall trees sum_i b_i a_ij a_jk c_k^q = 1/((q+1)(q+2)(q+3)), and two trees of
+    // orders 5 with nested sums.
     for q in 0..5 {
         let inner = |j: usize| apply_a(j, &|k| C[k].powi(q));
         let lhs = weigh(&B, |i| apply_a(i, &inner));
         let q = q as f64;
         let exact = 1.0 / ((q + 1.0) * (q + 2.0) * (q + 3.0));
-        assert!((lhs - exact).abs() < EXACT, "tall tree q = {q}: {lhs} vs {exact}");
+        assert!(
+            (lhs - exact).abs() < EXACT,
+            "tall tree q = {q}: {lhs} vs {exact}"
+        );
     }
     let lhs = weigh(&B, |i| apply_a(i, &|j| C[j] * apply_a(j, &|k| C[k])));
     assert!((lhs - 1.0 / 40.0).abs() < EXACT, "b a (c a c) = {lhs}");
-    let lhs = weigh(&B, |i| apply_a(i, &|j| apply_a(j, &|k| apply_a(k, &|l| C[l]))));
+    let lhs = weigh(&B, |i| {
+        apply_a(i, &|j| apply_a(j, &|k| apply_a(k, &|l| C[l])))
+    });
     assert!((lhs - 1.0 / 120.0).abs() < EXACT, "b a a a c = {lhs}");
 }
 
@@ -79,13 +87,19 @@ fn embedded_solutions_have_orders_five_and_three() {
     }
     for k in 0..5 {
         let exact = 1.0 / (k as f64 + 1.0);
-        assert!((weigh(&b5, |i| C[i].powi(k)) - exact).abs() < EXACT, "5th order, c^{k}");
+        assert!(
+            (weigh(&b5, |i| C[i].powi(k)) - exact).abs() < EXACT,
+            "5th order, c^{k}"
+        );
     }
     assert!((weigh(&b5, |i| apply_a(i, &|j| C[j])) - 1.0 / 6.0).abs() < EXACT);
     assert!((weigh(&b5, |i| apply_a(i, &|j| C[j].powi(3))) - 1.0 / 20.0).abs() < EXACT);
     for k in 0..3 {
         let exact = 1.0 / (k as f64 + 1.0);
-        assert!((weigh(&B3, |i| C[i].powi(k)) - exact).abs() < EXACT, "3rd order, c^{k}");
+        assert!(
+            (weigh(&B3, |i| C[i].powi(k)) - exact).abs() < EXACT,
+            "3rd order, c^{k}"
+        );
     }
 }
 
@@ -103,7 +117,13 @@ fn smooth_exact(t: f64) -> [f64; 2] {
 /// Options that accept every step: with a huge tolerance the controller always wants to
 /// grow, so `max_step` fixes the step.
 fn fixed(h: f64) -> Options {
-    Options { rtol: 1e300, atol: 1e300, initial_step: Some(h), max_step: h, max_steps: 1_000_000 }
+    Options {
+        rtol: 1e300,
+        atol: 1e300,
+        initial_step: Some(h),
+        max_step: h,
+        max_steps: 1_000_000,
+    }
 }
 
 const T_END: f64 = 6.0;
@@ -130,7 +150,9 @@ fn fixed_step_errors(n: usize) -> (f64, f64) {
     }
     assert_eq!(steps, n);
     let exact = smooth_exact(T_END);
-    let end_error = (0..2).map(|i| (solver.state()[i] - exact[i]).abs()).fold(0.0, f64::max);
+    let end_error = (0..2)
+        .map(|i| (solver.state()[i] - exact[i]).abs())
+        .fold(0.0, f64::max);
     (end_error, dense_error)
 }
 
@@ -139,7 +161,10 @@ fn measured_order_is_eight() {
     let errors: Vec<(f64, f64)> = [12, 24, 48].iter().map(|&n| fixed_step_errors(n)).collect();
     for pair in errors.windows(2) {
         let slope = (pair[0].0 / pair[1].0).log2();
-        assert!((7.5..9.0).contains(&slope), "step order {slope} from {pair:?}");
+        assert!(
+            (7.5..9.0).contains(&slope),
+            "step order {slope} from {pair:?}"
+        );
         // The interpolant has order 7 locally (error h^8 per step), so it converges like the
         // step itself, no slower than order 7.
         let slope = (pair[0].1 / pair[1].1).log2();
@@ -166,7 +191,11 @@ fn dense_output_matches_the_step_ends() {
 #[test]
 fn adaptive_run_is_accurate_between_steps_too() {
     let mut sys = smooth;
-    let options = Options { rtol: 1e-11, atol: 1e-11, ..Options::default() };
+    let options = Options {
+        rtol: 1e-11,
+        atol: 1e-11,
+        ..Options::default()
+    };
     let mut solver = Dop853::new(&mut sys, 0.0, &smooth_exact(0.0), options).unwrap();
     let error = |y: &dyn Fn(usize) -> f64, t: f64| {
         let exact = smooth_exact(t);
@@ -191,7 +220,10 @@ fn adaptive_run_is_accurate_between_steps_too() {
     // The global error is what the tolerance buys over 20 time units; the interpolant must
     // not add to it noticeably.
     assert!(at_ends < 2e-8, "error at step ends {at_ends}");
-    assert!(between < 1.5 * at_ends + 1e-12, "dense error {between} vs {at_ends} at step ends");
+    assert!(
+        between < 1.5 * at_ends + 1e-12,
+        "dense error {between} vs {at_ends} at step ends"
+    );
     assert!(stats.steps > 20 && stats.steps < 400, "{stats:?}");
 }
 
@@ -207,23 +239,38 @@ fn blow_up_is_a_numeric_error() {
             Err(e) => break e,
         }
     };
-    let Error::Numeric(message) = err else { panic!("{err:?}") };
-    assert!(message.starts_with("the integrator could not meet the tolerance at t = "), "{message}");
+    let Error::Numeric(message) = err else {
+        panic!("{err:?}")
+    };
+    assert!(
+        message.starts_with("the integrator could not meet the tolerance at t = "),
+        "{message}"
+    );
     // Rounding lets it creep up to the pole, not past it in any real sense.
-    assert!((solver.t() - 1.0).abs() < 1e-9 && solver.state()[0].is_finite(), "{}", solver.t());
+    assert!(
+        (solver.t() - 1.0).abs() < 1e-9 && solver.state()[0].is_finite(),
+        "{}",
+        solver.t()
+    );
 }
 
 #[test]
 fn step_limit_is_a_numeric_error() {
     let mut sys = smooth;
-    let options = Options { max_steps: 5, ..Options::default() };
+    let options = Options {
+        max_steps: 5,
+        ..Options::default()
+    };
     let mut solver = Dop853::new(&mut sys, 0.0, &smooth_exact(0.0), options).unwrap();
     let err = loop {
         if let Err(e) = solver.advance(&mut sys, 100.0) {
             break e;
         }
     };
-    assert!(matches!(&err, Error::Numeric(m) if m.contains("within 5 steps")), "{err:?}");
+    assert!(
+        matches!(&err, Error::Numeric(m) if m.contains("within 5 steps")),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -231,23 +278,62 @@ fn bad_arguments_are_rejected() {
     let mut sys = smooth;
     let y0 = smooth_exact(0.0);
     let bad = [
-        Options { rtol: 0.0, ..Options::default() },
-        Options { atol: f64::NAN, ..Options::default() },
-        Options { initial_step: Some(-1.0), ..Options::default() },
-        Options { max_step: 0.0, ..Options::default() },
-        Options { max_steps: 0, ..Options::default() },
+        Options {
+            rtol: 0.0,
+            ..Options::default()
+        },
+        Options {
+            atol: f64::NAN,
+            ..Options::default()
+        },
+        Options {
+            initial_step: Some(-1.0),
+            ..Options::default()
+        },
+        Options {
+            max_step: 0.0,
+            ..Options::default()
+        },
+        Options {
+            max_steps: 0,
+            ..Options::default()
+        },
     ];
     for options in bad {
-        assert!(matches!(Dop853::new(&mut sys, 0.0, &y0, options), Err(Error::InvalidInput(_))), "{options:?}");
+        assert!(
+            matches!(
+                Dop853::new(&mut sys, 0.0, &y0, options),
+                Err(Error::InvalidInput(_))
+            ),
+            "{options:?}"
+        );
     }
-    assert!(matches!(Dop853::new(&mut sys, 0.0, &[], Options::default()), Err(Error::InvalidInput(_))));
-    assert!(matches!(Dop853::new(&mut sys, f64::NAN, &y0, Options::default()), Err(Error::InvalidInput(_))));
-    assert!(matches!(Dop853::new(&mut sys, 0.0, &[1.0, f64::INFINITY], Options::default()), Err(Error::InvalidInput(_))));
+    assert!(matches!(
+        Dop853::new(&mut sys, 0.0, &[], Options::default()),
+        Err(Error::InvalidInput(_))
+    ));
+    assert!(matches!(
+        Dop853::new(&mut sys, f64::NAN, &y0, Options::default()),
+        Err(Error::InvalidInput(_))
+    ));
+    assert!(matches!(
+        Dop853::new(&mut sys, 0.0, &[1.0, f64::INFINITY], Options::default()),
+        Err(Error::InvalidInput(_))
+    ));
     let mut solver = Dop853::new(&mut sys, 1.0, &y0, Options::default()).unwrap();
-    assert!(matches!(solver.advance(&mut sys, 0.5), Err(Error::InvalidInput(_))));
-    assert!(matches!(solver.advance(&mut sys, f64::NAN), Err(Error::InvalidInput(_))));
+    assert!(matches!(
+        solver.advance(&mut sys, 0.5),
+        Err(Error::InvalidInput(_))
+    ));
+    assert!(matches!(
+        solver.advance(&mut sys, f64::NAN),
+        Err(Error::InvalidInput(_))
+    ));
     let mut nan = |_t: f64, _y: &[f64], dy: &mut [f64]| dy[0] = f64::NAN;
-    assert!(matches!(Dop853::new(&mut nan, 0.0, &[1.0], Options::default()), Err(Error::Numeric(_))));
+    assert!(matches!(
+        Dop853::new(&mut nan, 0.0, &[1.0], Options::default()),
+        Err(Error::Numeric(_))
+    ));
 }
 
 /// `y = (cos t, -sin t)` with an event on `y0` watched in a chosen direction.
@@ -264,7 +350,10 @@ impl System for Oscillator {
         1
     }
     fn event_kind(&self, _k: usize) -> EventKind {
-        EventKind { direction: self.direction, terminal: false }
+        EventKind {
+            direction: self.direction,
+            terminal: false,
+        }
     }
     fn event_value<V: StateView + ?Sized>(&self, _k: usize, _t: f64, y: &V) -> f64 {
         y.component(0)
@@ -273,11 +362,17 @@ impl System for Oscillator {
 
 fn oscillator_events(direction: Direction) -> Vec<f64> {
     let mut sys = Oscillator { direction };
-    let options = Options { rtol: 1e-13, atol: 1e-13, ..Options::default() };
+    let options = Options {
+        rtol: 1e-13,
+        atol: 1e-13,
+        ..Options::default()
+    };
     let mut solver = Dop853::new(&mut sys, 0.0, &[1.0, 0.0], options).unwrap();
     let mut times = Vec::new();
     loop {
-        let outcome = solver.advance(&mut sys, 4.0 * std::f64::consts::PI).unwrap();
+        let outcome = solver
+            .advance(&mut sys, 4.0 * std::f64::consts::PI)
+            .unwrap();
         times.extend(solver.events().iter().map(|hit| hit.t));
         if outcome == Advance::Reached {
             return times;
@@ -294,9 +389,18 @@ fn events_are_located_in_their_direction() {
             assert!((t - e).abs() < 1e-12, "{t} vs {e}");
         }
     };
-    check(oscillator_events(Direction::Falling), &[quarter, 5.0 * quarter]);
-    check(oscillator_events(Direction::Rising), &[3.0 * quarter, 7.0 * quarter]);
-    check(oscillator_events(Direction::Either), &[quarter, 3.0 * quarter, 5.0 * quarter, 7.0 * quarter]);
+    check(
+        oscillator_events(Direction::Falling),
+        &[quarter, 5.0 * quarter],
+    );
+    check(
+        oscillator_events(Direction::Rising),
+        &[3.0 * quarter, 7.0 * quarter],
+    );
+    check(
+        oscillator_events(Direction::Either),
+        &[quarter, 3.0 * quarter, 5.0 * quarter, 7.0 * quarter],
+    );
 }
 
 /// `y' = rate`, with a terminal event when `y` crosses `level` in the given direction.
@@ -314,7 +418,10 @@ impl System for Ramp {
         1
     }
     fn event_kind(&self, _k: usize) -> EventKind {
-        EventKind { direction: self.direction, terminal: true }
+        EventKind {
+            direction: self.direction,
+            terminal: true,
+        }
     }
     fn event_value<V: StateView + ?Sized>(&self, _k: usize, _t: f64, y: &V) -> f64 {
         y.component(0) - self.level
@@ -323,7 +430,11 @@ impl System for Ramp {
 
 #[test]
 fn terminal_events_restart_with_a_new_right_hand_side() {
-    let mut sys = Ramp { rate: 1.0, level: 1.0, direction: Direction::Rising };
+    let mut sys = Ramp {
+        rate: 1.0,
+        level: 1.0,
+        direction: Direction::Rising,
+    };
     let mut solver = Dop853::new(&mut sys, 0.0, &[0.0], Options::default()).unwrap();
     while solver.advance(&mut sys, 10.0).unwrap() != Advance::Stopped {}
     assert!((solver.t() - 1.0).abs() < 1e-15, "{}", solver.t());
@@ -345,7 +456,11 @@ fn terminal_events_restart_with_a_new_right_hand_side() {
 
 #[test]
 fn a_function_starting_at_zero_does_not_fire() {
-    let mut sys = Ramp { rate: -1.0, level: 0.0, direction: Direction::Either };
+    let mut sys = Ramp {
+        rate: -1.0,
+        level: 0.0,
+        direction: Direction::Either,
+    };
     let mut solver = Dop853::new(&mut sys, 0.0, &[0.0], Options::default()).unwrap();
     loop {
         let outcome = solver.advance(&mut sys, 1.0).unwrap();
@@ -356,3 +471,42 @@ fn a_function_starting_at_zero_does_not_fire() {
     }
 }
 
+/// `y0' = 2`, constant and so allowed outside the window, and `y1' = -y1` inside it.
+struct Split {
+    windowed: bool,
+}
+
+impl System for Split {
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = 2.0;
+        dy[1] = -y[1];
+    }
+    fn window(&mut self, _t: f64, _y: &[f64]) -> std::ops::Range<usize> {
+        if self.windowed { 1..2 } else { 0..2 }
+    }
+}
+
+#[test]
+fn a_window_integrates_the_rest_linearly() {
+    let end = |windowed: bool| {
+        let mut sys = Split { windowed };
+        let mut solver = Dop853::new(&mut sys, 0.0, &[0.0, 1.0], Options::default()).unwrap();
+        while solver.advance(&mut sys, 3.0).unwrap() != Advance::Reached {}
+        let state = solver.state().to_vec();
+        let dense = solver.dense(&mut sys);
+        let mid = 0.5 * (dense.start() + dense.end());
+        (
+            state,
+            [dense.component(0, mid), dense.component(1, mid)],
+            mid,
+        )
+    };
+    let (windowed, dense, mid) = end(true);
+    let (full, _, _) = end(false);
+    assert!(
+        (windowed[0] - 6.0).abs() < 1e-14 && (windowed[1] - (-3f64).exp()).abs() < 1e-9,
+        "{windowed:?}"
+    );
+    assert!((windowed[1] - full[1]).abs() < 1e-15 && (windowed[0] - full[0]).abs() < 1e-14);
+    assert!((dense[0] - 2.0 * mid).abs() < 1e-14 && (dense[1] - (-mid).exp()).abs() < 1e-9);
+}

@@ -1,0 +1,77 @@
+//! The series against independent numerics, and the numerics against each other.
+
+use solitary::coefficients::compute;
+use solitary::numeric::chain::ChainConfig;
+use solitary::numeric::eval::Formula;
+use solitary::numeric::nesterenko::Nesterenko;
+use solitary::numeric::tail::tail;
+use solitary::numeric::validate::{SWEEP_E, sweep, validate};
+use solitary::numeric::wave::solve;
+use solitary::param::Parameterization;
+
+#[test]
+fn each_order_improves_on_the_last_at_three_halves_and_beats_nesterenko() {
+    let c = compute(Parameterization::Paper, 4, |_, _| {}).unwrap();
+    let v = validate(&c, 1.5, &[0, 1, 2, 3, 4], Some((ChainConfig::default(), 50))).unwrap();
+    let errors: Vec<f64> = v.rows.iter().map(|r| r.max_error_wave).collect();
+    for k in 1..5 {
+        assert!(errors[k] < errors[k - 1], "K = {k}: {errors:?}");
+    }
+    // The paper's third order solution (K = 2) is "nearly indistinguishable" at the crest.
+    assert!(errors[2] < 1e-3 && errors[4] < 1e-4, "{errors:?}");
+    let nesterenko = v.rows.last().unwrap();
+    assert_eq!(nesterenko.label, "Nesterenko");
+    assert!(nesterenko.max_error_wave > 100.0 * errors[2]);
+    // Two independent numerical solutions: the exact wave and ball 50 of the simulated chain.
+    let agreement = v.wave_vs_simulation.unwrap();
+    assert!(agreement < 1e-7, "exact wave vs simulation: {agreement:e}");
+    assert!(v.rows[3].turns_upward_at.is_some(), "V6's leading coefficient is positive");
+    assert!(v.rows[4].turns_upward_at.is_none());
+}
+
+#[test]
+fn truncation_errors_shrink_like_e_to_the_2k_plus_2() {
+    let c = compute(Parameterization::Paper, 4, |_, _| {}).unwrap();
+    let ns: Vec<f64> = SWEEP_E.iter().map(|&e| Parameterization::Paper.n_of_e(e)).collect();
+    let s = sweep(&c, &ns, &[0, 1, 2, 3, 4]).unwrap();
+    for r in &s.rows {
+        assert!((r.fitted_slope - r.expected_slope as f64).abs() < 0.15, "K = {}: slope {}", r.order, r.fitted_slope);
+    }
+    assert!(s.passed());
+}
+
+#[test]
+fn the_other_parameterisations_describe_the_same_wave() {
+    // Different e, different coefficients, the same function of t: at n = 1.02 all three
+    // series through V8 agree with the exact wave to about e^10 (e = 0.1 to 0.14 here).
+    let wave = solve(1.02).unwrap();
+    for param in Parameterization::ALL {
+        let c = compute(param, 4, |_, _| {}).unwrap();
+        let f = Formula::new(&c, 4, 1.02).unwrap();
+        for t in [0.0, 2.0, 5.0, 9.0] {
+            let rel = (f.velocity(t) - wave.velocity_at(t)) / wave.velocity_at(t);
+            assert!(rel.abs() < 1e-8, "{param} at t = {t}: {rel:e}");
+        }
+    }
+}
+
+#[test]
+fn nesterenko_reduces_to_the_paper_at_three_halves() {
+    let a = Nesterenko::new(1.5).unwrap();
+    for t in [0.0, 0.5, 1.7, 2.4] {
+        let expected = 25.0 / 16.0 * (2.0 * t / 10f64.sqrt()).cos().powi(4);
+        assert!((a.velocity(t) - expected).abs() < 1e-14);
+    }
+    assert_eq!(a.velocity(10f64.sqrt() * std::f64::consts::PI / 4.0 + 1e-9), 0.0);
+}
+
+#[test]
+fn the_simulated_leading_edge_approaches_the_predicted_slope() {
+    let t = tail(1.5, Some((ChainConfig::default(), 50, 12.0))).unwrap();
+    let sim = t.simulation.unwrap();
+    assert!(sim.smallest_velocity < 1e-290, "{:e}", sim.smallest_velocity);
+    // Sec. IV: the slope tends to -ln n slowly; far out it is within 6% of it, and steeper
+    // nearer the crest.
+    assert!((sim.fitted_slope - t.predicted_slope).abs() < 0.06 * t.predicted_slope.abs(), "{}", sim.fitted_slope);
+    assert!(t.wave.fitted_slope < sim.fitted_slope);
+}

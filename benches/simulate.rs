@@ -33,14 +33,6 @@ fn bench(label: &str, config: &ChainConfig) -> Result<(), solitary::error::Error
         median(wall),
         min
     );
-    if !cpu.is_empty() {
-        let cpu_min = cpu.iter().copied().fold(f64::INFINITY, f64::min);
-        println!(
-            "  CPU time   median {:.2} ms, min {:.2} ms",
-            median(cpu),
-            cpu_min
-        );
-    }
     let s = run.stats;
     println!(
         "  steps {} (+{} rejected), {} right-hand sides, {} events, final time {:.3}",

@@ -33,6 +33,10 @@ pub enum Command {
     Validate(ValidateArgs),
     /// The leading edge of the wave: ln(-ln(C2 v)) against the predicted slope -ln n (Sec. IV).
     Tail(TailArgs),
+    /// Write every figure (PNG, SVG and the plotted data as CSV) into a directory.
+    Figures(FiguresArgs),
+    /// Write one figure (PNG or SVG by extension, with its CSV beside it).
+    Plot(PlotArgs),
 }
 
 #[derive(Args)]
@@ -228,4 +232,26 @@ fn parse_orders(s: &str) -> Result<Orders, String> {
         s.split(',').map(|x| x.trim().parse().map_err(|_| bad())).collect::<Result<_, _>>()?
     };
     if list.is_empty() { Err(bad()) } else { Ok(Orders(list)) }
+}
+
+#[derive(Args)]
+pub struct FiguresArgs {
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: PathBuf,
+    /// Coefficients used by Figs. 9 and 10 (V2..V2K).
+    #[arg(long, short = 'k', value_name = "K", default_value_t = solitary::figures::DEFAULT_ORDER)]
+    pub order: usize,
+}
+
+#[derive(Args)]
+pub struct PlotArgs {
+    /// 1-8: the paper's figures; 9: error against truncation order; 10: growth of the coefficients.
+    #[arg(long, value_name = "N")]
+    pub figure: usize,
+    /// FILE.png or FILE.svg.
+    #[arg(long, short, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Coefficients used by Figs. 9 and 10 (V2..V2K).
+    #[arg(long, short = 'k', value_name = "K", default_value_t = solitary::figures::DEFAULT_ORDER)]
+    pub order: usize,
 }

@@ -4,6 +4,7 @@
 
 mod args;
 mod engine;
+mod figures;
 mod numeric;
 mod output;
 
@@ -50,6 +51,8 @@ pub fn run() -> ExitCode {
         Command::Simulate(a) => numeric::simulate(a),
         Command::Validate(a) => numeric::validate(a),
         Command::Tail(a) => numeric::tail(a),
+        Command::Figures(a) => figures::all(a),
+        Command::Plot(a) => figures::one(a),
     };
     match result {
         Ok(Outcome::Success) => ExitCode::SUCCESS,

@@ -36,11 +36,17 @@ const ORDERS: [(usize, &str, Color); 3] = [
     (2, "third order, + ε⁴V4 (Eq. 17)", Color::Green),
 ];
 
-/// The leading edge of ball 50 of the paper's chain at unit delay: `s = 0, -0.1, ..., -11`.
-pub fn leading_edge() -> Result<Profile> {
+/// Where Fig. 8 samples the leading edge (unit delay, `s <= 0` ahead of the crest): `0,
+/// -0.1, ..., -11`. Every sample is a stop of the integration, so a different set of samples
+/// gives slightly different far-tail values (relative differences near `1e-7` at `1e-77`).
+pub fn leading_edge_samples() -> Vec<f64> {
     let steps = (EDGE_DEPTH / EDGE_STEP).round() as usize;
-    let s: Vec<f64> = (0..=steps).map(|i| -(i as f64) * EDGE_STEP).collect();
-    unit_delay_profile(&ChainConfig::default(), EDGE_BALL, &s)
+    (0..=steps).map(|i| -(i as f64) * EDGE_STEP).collect()
+}
+
+/// The leading edge of ball 50 of the paper's chain at [`leading_edge_samples`].
+pub fn leading_edge() -> Result<Profile> {
+    unit_delay_profile(&ChainConfig::default(), EDGE_BALL, &leading_edge_samples())
 }
 
 fn formulas(c: &Coefficients) -> Result<Vec<Formula>> {
@@ -50,17 +56,19 @@ fn formulas(c: &Coefficients) -> Result<Vec<Formula>> {
         .collect()
 }
 
-fn caption(wave: &Wave) -> String {
-    format!(
+fn caption(wave: &Wave, c: &Coefficients) -> Result<String> {
+    let peaks: Vec<String> = formulas(c)?
+        .iter()
+        .map(|f| sig(f.velocity(0.0), 6))
+        .collect();
+    Ok(format!(
         "n = 3/2 (ε² = 1/5), unit delay between balls, t = 0 at the crest. Exact: the travelling \
          wave of Eq. (6) solved spectrally (peak {}). Nesterenko: (25/16) cos⁴(2t/√10) on \
          |t| < √10 π/4. Asymptotic: v = exp(1/2 − 6τ² + ε²V2(τ) + ε⁴V4(τ)), τ = εt, truncated \
-         after V0, V2, V4 (peaks {}, {}, {}).",
+         after V0, V2, V4 (peaks {}).",
         sig(wave.peak_velocity(), 6),
-        sig(0.5f64.exp(), 6),
-        sig((0.5f64 - 0.2 / 20.0).exp(), 6),
-        sig((0.5f64 - 0.2 / 20.0 - 0.04 * 211.0 / 2100.0).exp(), 6),
-    )
+        peaks.join(", "),
+    ))
 }
 
 /// The five curves of Figs. 6 and 7: the approximations as lines sampled at `times`, the
@@ -103,11 +111,15 @@ pub fn fig6(wave: &Wave, c: &Coefficients) -> Result<Chart> {
         Axis::linear("velocity v(t) (nondimensional)").range(0.0, 1.8),
     )
     .legend(Legend::UpperRight)
-    .caption(caption(wave));
+    .caption(caption(wave, c)?);
     crest_chart(chart, wave, c, &linspace(-FIG6_T, FIG6_T, 601), 0.1)
 }
 
 pub fn fig7(wave: &Wave, c: &Coefficients) -> Result<Chart> {
+    let excess: Vec<String> = formulas(c)?
+        .iter()
+        .map(|f| sig(f.velocity(0.0) - wave.peak_velocity(), 2))
+        .collect();
     let chart = Chart::new(
         "A portion of Fig. 6: the crest enlarged",
         Axis::linear("time t, unit delay (nondimensional)").range(-FIG7_T, FIG7_T),
@@ -115,21 +127,12 @@ pub fn fig7(wave: &Wave, c: &Coefficients) -> Result<Chart> {
     )
     .legend(Legend::UpperRight)
     .caption(format!(
-        "{} At t = 0 the third order is {} above the exact peak, the second {}, the first {}, \
-         Nesterenko {} below.",
-        caption(wave),
-        sig(
-            Formula::new(c, 2, N)?.velocity(0.0) - wave.peak_velocity(),
-            2
-        ),
-        sig(
-            Formula::new(c, 1, N)?.velocity(0.0) - wave.peak_velocity(),
-            2
-        ),
-        sig(
-            Formula::new(c, 0, N)?.velocity(0.0) - wave.peak_velocity(),
-            2
-        ),
+        "{} At t = 0 the first order is {} above the exact peak, the second {}, the third {}; \
+         Nesterenko is {} below.",
+        caption(wave, c)?,
+        excess[0],
+        excess[1],
+        excess[2],
         sig(
             wave.peak_velocity() - Nesterenko::new(N)?.peak_velocity(),
             2
@@ -234,7 +237,7 @@ pub fn fig8(wave: &Wave, c: &Coefficients, edge: &Profile) -> Result<Chart> {
             .reference_line(ReferenceLine::vertical(t, ""))
             .annotation(Annotation::new(
                 t + 0.05,
-                10f64.powi(-25 - 7 * i as i32),
+                10f64.powi(-30 - 7 * i as i32),
                 format!("{name} order: 10%"),
             ));
     }

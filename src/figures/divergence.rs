@@ -349,7 +349,7 @@ pub fn fig9(studies: &[TruncationStudy], growth: &Growth, order: usize) -> Resul
         let blown: Vec<(f64, f64)> = s
             .rows
             .iter()
-            .filter(|r| !(r.max_error_core <= 1.0))
+            .filter(|r| r.max_error_core.is_nan() || r.max_error_core > 1.0)
             .map(|r| (r.order as f64, BLOWUP_Y[i % BLOWUP_Y.len()]))
             .collect();
         if !blown.is_empty() {
@@ -379,9 +379,9 @@ pub fn fig9(studies: &[TruncationStudy], growth: &Growth, order: usize) -> Resul
     }
     if let Some(s) = studies.iter().find(|s| s.best().is_none()) {
         chart = chart.annotation(Annotation::new(
-            0.66 * order as f64,
-            3.0 * RESOLUTION * s.floor,
-            "the exact wave's own accuracy is reached",
+            0.68 * order as f64,
+            0.8 * RESOLUTION * s.floor,
+            "↓ accuracy of the exact wave",
         ));
     }
     Ok(chart.caption(format!(
@@ -537,8 +537,9 @@ pub fn fig10(growth: &Growth, c: &Coefficients) -> Result<Chart> {
     Ok(chart.caption(format!(
         "Exact coefficients of V_2k (paper's parameterisation n = (1+ε²)/(1−ε²)), k = 1 to \
          {order}. Least-squares fits over {} ≤ k ≤ {order}: |V_2k(0)| ≈ {} (rms {} decades), \
-         largest coefficient ≈ {} (rms {}): factorial growth, so the series diverges for every \
-         ε > 0. The terms ε^2k |V_2k(0)| at the crest fall, then grow: {}.",
+         largest coefficient ≈ {} (rms {}). Growth like a power of k! means a zero radius of \
+         convergence: the series is asymptotic, not convergent, for every ε > 0. The terms \
+         ε^2k |V_2k(0)| at the crest fall, then grow: {}.",
         growth.at_zero.from,
         growth.at_zero.law(),
         sig(growth.at_zero.rms, 2),

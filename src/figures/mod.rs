@@ -4,7 +4,7 @@
 //! | N  | file stem                    | what it shows                                        |
 //! |----|------------------------------|------------------------------------------------------|
 //! | 1  | `fig01_ball_velocities`      | velocities of balls 1–3, 50–52, 98–100 against time  |
-//! | 2  | `fig02_snapshot`             | `|v_i|` along the chain, crest 3/4 down, to 1e-300   |
+//! | 2  | `fig02_snapshot`             | speeds along the chain, crest 3/4 down, to 1e-300    |
 //! | 3  | `fig03_snapshot_behind`      | Fig. 2 behind the wave, by sign                      |
 //! | 4  | `fig04_final_velocities`     | velocities once no balls are in contact, by sign     |
 //! | 5  | `fig05_tail`                 | `ln(-ln(C2 v))` ahead of the crest, slope `-ln n`    |
@@ -14,15 +14,17 @@
 //! | 9  | `fig09_error_vs_order`       | error against truncation order K, three n            |
 //! | 10 | `fig10_coefficient_growth`   | size of the coefficients of V_2k, fitted growth      |
 //!
-//! Everything is computed on demand and cached in a [`Figures`], so drawing all ten runs the
-//! chain twice (plus the two runs of each rescaled profile), solves each exact wave once and
-//! computes the coefficients once. Nothing is printed: what a caller may want to show (points
+//! Everything is computed on demand and cached in a [`Figures`]: drawing all ten runs the
+//! chain twice for Figs. 1–4 (the tail analysis of Fig. 5 and the rescaled profile of Fig. 8
+//! make two short runs each), solves the exact wave once per exponent and computes the exact
+//! coefficients once, on a second thread while Figs. 1–8 are drawn. In a release build the
+//! whole set takes about 1–4 s. Nothing is printed: what a caller may want to show (points
 //! that could not be drawn, the best truncations) comes back as notes.
 //!
 //! ```no_run
 //! use solitary::figures::{self, Figures};
 //!
-//! let mut figures = Figures::new();
+//! let figures = Figures::new();
 //! let written = figures.write_figure(6, "fig06.png".as_ref())?;
 //! let all = figures::write_all("figures".as_ref())?;
 //! # Ok::<(), solitary::error::Error>(())
@@ -38,7 +40,7 @@ use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 
 pub use chain::{ChainData, FIG1_BALLS, TAIL_BALL, TAIL_DEPTH};
-pub use crest::{EDGE_BALL, FIG6_T, FIG7_T, FIG7_V, FIG8_T};
+pub use crest::{EDGE_BALL, FIG6_T, FIG7_T, FIG7_V, FIG8_T, leading_edge_samples};
 pub use divergence::{
     Best, CORE_SAMPLES, EXPONENTS, Fit, Growth, SmallestTerm, TruncationRow, TruncationStudy,
 };
@@ -179,7 +181,7 @@ pub struct Figures {
 }
 
 /// `cell`'s value, computing it with `make` the first time.
-fn cached<'a, T>(cell: &'a OnceCell<T>, make: impl FnOnce() -> Result<T>) -> Result<&'a T> {
+fn cached<T>(cell: &OnceCell<T>, make: impl FnOnce() -> Result<T>) -> Result<&T> {
     if let Some(value) = cell.get() {
         return Ok(value);
     }
@@ -276,7 +278,18 @@ impl Figures {
 
     /// Fig. 10's data: the coefficients' sizes, their fitted growth and the smallest terms.
     pub fn growth(&self) -> Result<&Growth> {
-        let peaks: Vec<(f64, f64)> = self.truncation()?.iter().map(|s| (s.n, s.peak)).collect();
+        if let Some(g) = self.growth.get() {
+            return Ok(g);
+        }
+        // The exact peaks turn the smallest terms into errors; Fig. 9's waves if they are
+        // there already.
+        let peaks: Vec<(f64, f64)> = match self.studies.get() {
+            Some(studies) => studies.iter().map(|s| (s.n, s.peak)).collect(),
+            None => EXPONENTS
+                .iter()
+                .map(|&n| Ok((n, solve(n)?.peak_velocity())))
+                .collect::<Result<_>>()?,
+        };
         let c = self.coefficients()?;
         cached(&self.growth, || divergence::growth(c, &peaks))
     }

@@ -20,9 +20,8 @@ pub(super) fn sig(x: f64, digits: usize) -> String {
         let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
         format!("{x:.decimals$}")
     } else {
-        let s = format!("{x:.*e}", digits.saturating_sub(1));
-        // Rust writes `3.1e-8`; keep it that way (no `+`, no padding).
-        s
+        // Rust writes `3.1e-8`: no `+`, no padding.
+        format!("{x:.*e}", digits.saturating_sub(1))
     }
 }
 
@@ -102,10 +101,11 @@ pub(super) fn least_squares<const P: usize>(
         }
         a.swap(col, pivot);
         b.swap(col, pivot);
+        let top = a[col];
         for row in col + 1..P {
-            let f = a[row][col] / a[col][col];
-            for j in col..P {
-                a[row][j] -= f * a[col][j];
+            let f = a[row][col] / top[col];
+            for (x, t) in a[row][col..].iter_mut().zip(&top[col..]) {
+                *x -= f * t;
             }
             b[row] -= f * b[col];
         }
@@ -136,7 +136,8 @@ mod tests {
         assert_eq!(sig(119.2287, 4), "119.2");
         assert_eq!(fraction(1.5), "3/2");
         assert_eq!(fraction(1.0625), "17/16");
-        assert_eq!(fraction(1.05), "1.05");
+        assert_eq!(fraction(1.05), "21/20");
+        assert_eq!(fraction(1.0123456), "1.0123456");
     }
 
     #[test]

@@ -103,6 +103,9 @@
 //! [`Wave::with_delay`], [`Wave::with_peak_velocity`] and [`Wave::scaled`] give that wave.
 
 mod anderson;
+pub mod edge;
+#[cfg(test)]
+mod edge_tests;
 mod grid;
 mod petviashvili;
 mod scaled;
@@ -112,6 +115,7 @@ mod tests;
 
 use serde::Serialize;
 
+pub use edge::{Depth, Edge, EdgeOptions, Overlap};
 pub use grid::Grid;
 pub use scaled::Scaled;
 

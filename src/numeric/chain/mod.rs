@@ -22,11 +22,11 @@
 //!
 //! Far behind the wave the exact compressions decay to nothing, but the computed ones stop
 //! at the level of the integration error (errors there are absolute, Appendix A), and such
-//! a contact may never open. Once both its balls have passed their peak and its compression
-//! is below the absolute tolerance, a contact is therefore opened (and closes again only if
-//! its compression climbs back above that level). This drops a force below
-//! `tolerance^n`, which is noise, and lets the work of each step follow the wave instead of
-//! growing with the length of the chain.
+//! a contact may never open. Once both its balls have passed their peak and its force is so
+//! small that, kept up for the whole run, it could not change a velocity by the absolute
+//! tolerance, a contact is therefore opened (and closes again only if its compression
+//! climbs back above that level). This drops only noise, and lets the work of each step
+//! follow the wave instead of growing with the length of the chain.
 //!
 //! ```
 //! use solitary::numeric::chain::{simulate, ChainConfig, Observe};
@@ -62,7 +62,7 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-14;
 /// Below this a double-precision integration cannot meet its tolerance.
 pub const MIN_TOLERANCE: f64 = 1e-15;
 /// The longest chain accepted (memory and run time grow with it).
-pub const MAX_BALLS: usize = 1_000_000;
+pub const MAX_BALLS: usize = 100_000;
 
 /// The chain to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -251,8 +251,8 @@ pub struct RunStats {
     /// Contacts that opened or closed as events of the motion.
     pub contact_openings: usize,
     pub contact_closings: usize,
-    /// Contacts behind the wave opened because their compression fell below what the
-    /// integration resolves (the absolute tolerance): see the module documentation.
+    /// Contacts behind the wave opened because their force had become too small to matter:
+    /// see the module documentation.
     pub unresolved_releases: usize,
 }
 

@@ -37,8 +37,8 @@ pub(super) struct Chain {
     hertz: bool,
     /// 1 for a closed contact, 0 for an open one: a factor, so that forces need no branch.
     engaged: Vec<f64>,
-    /// The compression at which an open contact closes again: 0, or the resolution for
-    /// one opened by [`Chain::release_unresolved`].
+    /// The compression at which an open contact closes again: 0, or the threshold for one
+    /// opened by [`Chain::release_unresolved`].
     closing_at: Vec<f64>,
     /// Whether steps are restricted to a window (always, except in a test that checks the
     /// window changes nothing).
@@ -114,26 +114,27 @@ impl Chain {
         self.closing_at[contact] = 0.0;
     }
 
-    /// Opens the contacts behind the wave that the integration no longer resolves: closed,
-    /// between two balls that have passed their peak (`peaked`, by ball), and compressed
-    /// by less than `resolution`, the absolute tolerance. Such a compression is integration
-    /// error, not motion (Appendix A: behind the wave errors are absolute), its force is
-    /// below `resolution^n`, and left closed it would keep every ball behind the wave in
-    /// every step. Each closes again only if its compression rises above `resolution`.
+    /// Opens the contacts behind the wave whose force no longer matters: closed, between
+    /// two balls that have passed their peak (`peaked`, by ball), and compressed by less
+    /// than `threshold`. The caller picks the threshold so that the force, kept up for the
+    /// whole run, could not change a velocity by the absolute tolerance. Such compressions
+    /// are integration error rather than motion (behind the wave errors are absolute,
+    /// Appendix A), and left closed these contacts would keep every ball behind the wave
+    /// in every step. Each closes again only if its compression rises above `threshold`.
     /// Returns how many were opened.
     pub(super) fn release_unresolved<T>(
         &mut self,
         y: &[f64],
         peaked: &[Option<T>],
-        resolution: f64,
+        threshold: f64,
     ) -> usize {
         let mut released = 0;
         // Only balls inside the last window can have closed contacts.
         let mut c = (self.window.start / 2).max(1);
         while c + 1 < self.balls && peaked[c].is_some() && peaked[c + 1].is_some() {
-            if !self.is_open(c) && y[2 * c + 1] < resolution {
+            if !self.is_open(c) && y[2 * c + 1] < threshold {
                 self.toggle(c);
-                self.closing_at[c] = resolution;
+                self.closing_at[c] = threshold;
                 released += 1;
             }
             c += 1;

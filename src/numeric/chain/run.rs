@@ -79,6 +79,12 @@ pub(super) fn run(mut chain: Chain, config: &ChainConfig, plan: &Plan) -> Result
         releases: 0,
     };
     let (mut next_landing, mut next_sample) = (0, 0);
+    // Compression below which a contact behind the wave is released; known once a ball has
+    // peaked. A force F sustained for the whole run changes a velocity by F times its
+    // duration, which the pace of the wave so far estimates; below `atol` it does not
+    // matter.
+    let mut latest_peak: Option<usize> = None;
+    let mut release_below: Option<f64> = None;
     let mut hits: Vec<EventHit> = Vec::with_capacity(chain.event_count());
     loop {
         let target = landing_order
@@ -101,6 +107,11 @@ pub(super) fn run(mut chain: Chain, config: &ChainConfig, plan: &Plan) -> Result
                     let v = dense.component(chain.velocity_index(j), hit.t);
                     if record.peaks[j].is_none_or(|(_, best)| v > best) {
                         record.peaks[j] = Some((hit.t, v));
+                    }
+                    if latest_peak.is_none_or(|ball| j > ball) {
+                        latest_peak = Some(j);
+                        let duration = hit.t / j as f64 * config.balls as f64;
+                        release_below = Some((atol / duration).powf(1.0 / n));
                     }
                 }
             }
@@ -128,7 +139,9 @@ pub(super) fn run(mut chain: Chain, config: &ChainConfig, plan: &Plan) -> Result
                 }
             }
         }
-        let released = chain.release_unresolved(solver.state(), &record.peaks, atol);
+        let released = release_below.map_or(0, |threshold| {
+            chain.release_unresolved(solver.state(), &record.peaks, threshold)
+        });
         record.releases += released;
         if outcome == Advance::Stopped || released > 0 {
             solver.system_changed(&mut chain)?;

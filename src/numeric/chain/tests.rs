@@ -455,64 +455,37 @@ fn bad_input_is_rejected_with_a_reason() {
     ));
 }
 
+/// A few seconds in a debug build:
+/// `cargo test --lib numeric::chain::tests::long_and_extreme_chains -- --ignored`.
 #[test]
 #[ignore]
-fn scratch_robust() {
-    let cases = [
-        ChainConfig {
+fn long_and_extreme_chains() {
+    // A thousand balls carry the same solitary wave as a hundred.
+    let long = simulate(
+        &ChainConfig {
             balls: 1000,
             ..ChainConfig::default()
         },
-        ChainConfig {
+        &Observe::default(),
+    )
+    .unwrap();
+    let (a, b) = (long.delay.unwrap().mean, paper_run().delay.unwrap().mean);
+    assert!((a / b - 1.0).abs() < 1e-9, "delays {a} and {b}");
+    assert!((long.final_velocities[999] - paper_run().final_velocities[99]).abs() < 1e-12);
+    assert!(long.energy_error.abs() < 1e-12, "{:e}", long.energy_error);
+    // Strikers far from unit speed keep the accuracy: the tolerance follows their scale.
+    for v0 in [1e-6, 1e6] {
+        let config = ChainConfig {
             balls: 50,
-            exponent: 3.0,
+            striker_velocity: v0,
             ..ChainConfig::default()
-        },
-        ChainConfig {
-            balls: 50,
-            exponent: 1.05,
-            ..ChainConfig::default()
-        },
-        ChainConfig {
-            balls: 50,
-            striker_velocity: 1e-6,
-            ..ChainConfig::default()
-        },
-        ChainConfig {
-            balls: 50,
-            striker_velocity: 1e6,
-            ..ChainConfig::default()
-        },
-        ChainConfig {
-            balls: 50,
-            tolerance: 1e-6,
-            ..ChainConfig::default()
-        },
-        ChainConfig {
-            balls: 50,
-            tolerance: 0.5,
-            ..ChainConfig::default()
-        },
-        ChainConfig {
-            balls: 3,
-            ..ChainConfig::default()
-        },
-    ];
-    for c in cases {
-        let t = std::time::Instant::now();
-        match simulate(&c, &Observe::default()) {
-            Ok(r) => eprintln!(
-                "{c:?}: {:?} t_end {:.3} steps {} ev {} e {:e} unspent {:e} delay {:?} vN {}",
-                t.elapsed(),
-                r.final_time,
-                r.stats.steps,
-                r.stats.events,
-                r.energy_error,
-                r.unspent_energy,
-                r.delay.map(|d| (d.mean, d.spread)),
-                r.final_velocities.last().unwrap()
-            ),
-            Err(e) => eprintln!("{c:?}: ERROR {e}"),
-        }
+        };
+        let run = simulate(&config, &Observe::default()).unwrap();
+        assert!(
+            run.energy_error.abs() < 1e-13,
+            "striker {v0}: {:e}",
+            run.energy_error
+        );
+        assert!((run.final_velocities[49] / v0 - long.final_velocities[999]).abs() < 1e-12);
     }
 }

@@ -1,0 +1,434 @@
+//! The far leading edge of the exact wave, computed in log space.
+//!
+//! # Why
+//!
+//! The spectral [`Wave`] is accurate to about `1e-16` of its peak, so ahead of the crest,
+//! where `v` falls like `exp(-A n^|t|)` (`1e-300` near `t = -11` at `n = 3/2`), its values
+//! are round-off. [`Wave::leading_edge`] continues the wave outward from where the spectral
+//! values still have full relative accuracy, computing `ln v` directly, so that `v` keeps
+//! its relative accuracy however small it gets (far below the floating-point range too).
+//!
+//! ```
+//! use solitary::numeric::wave::{self, EdgeOptions};
+//!
+//! let w = wave::solve(1.5)?;
+//! let edge = w.leading_edge(&EdgeOptions::default())?;
+//! // Down to 1e-300, matching the spectral wave where both are accurate.
+//! assert!(*edge.ln_v.first().unwrap() <= -300.0 * std::f64::consts::LN_10);
+//! assert!(edge.overlap_error < 1e-9);
+//! let ln_v = edge.ln_velocity_at(-10.0)?;
+//! assert!(ln_v < -500.0 && ln_v > -600.0);
+//! # Ok::<(), solitary::error::Error>(())
+//! ```
+//!
+//! # The equations used
+//!
+//! Integrating `v' = R(t)^n - R(t-1)^n` from `-inf` telescopes to a box average, so the wave
+//! satisfies two integral relations with positive integrands only,
+//!
+//! ```text
+//! R(t) = int_t^(t+1) v(s) ds,        v(t) = int_(t-1)^t R(s)^n ds,
+//! ```
+//!
+//! and with `l = ln v` and `rho = ln R` both are log-sum-exp integrals,
+//! `rho(t) = ln int_t^(t+1) exp(l)` and `l(t) = ln int_(t-1)^t exp(n rho)`. No difference of
+//! nearly equal numbers is ever formed, and nothing is exponentiated except relative to the
+//! largest term of its own sum, so relative accuracy survives at any depth.
+//!
+//! # The march
+//!
+//! Ahead of the crest `v` rises super-exponentially, so `R(t)` is dominated by `v` just below
+//! `t + 1` and `v(t)` by `R` just below `t`: `v(t)` is fixed by `v` one delay closer to the
+//! crest (roughly `l(t) ~ n l(t+1) - (n+1) ln l'(t+1) - ln n`), plus small contributions from
+//! further out. The method:
+//!
+//! * **Start.** `t_0 < 0` is where the spectral `v` is [`EdgeOptions::start_fraction`] of
+//!   its peak. On `[t_0, t_0 + 1]` and a few nodes beyond (spacing
+//!   [`EdgeOptions::max_step`]), `l` is the logarithm of the spectral wave.
+//! * **Grid.** Outward from `t_0`, each step is `min(max_step, step / l'(t))`, so that `l`
+//!   changes by about [`EdgeOptions::step`] per step, with `l'(t)` estimated while marching as
+//!   `n l'(t + 1)` (the far-field relation above, from values already computed) and at least
+//!   the slope at the frontier (`l` is concave).
+//! * **Quadrature.** On each grid interval, `l` (for `R`) and `rho` (for `v`) are the degree-7
+//!   polynomials through the 8 nearest nodes, and `exp` of them is integrated by 8-point
+//!   Gauss–Legendre. With `l` changing by about 1 per interval, the rule's error for
+//!   `exp(polynomial)` is about `1e-18` relative; `l` itself is smooth on the scale of the
+//!   steps (`l^(k) ~ l (ln n)^k` far out, so interpolation is essentially exact there). The
+//!   sums run downward from the top end and stop once a term is `e^-42` of the total (the
+//!   terms fall geometrically from there).
+//! * **Iteration.** The values further out (below the node being computed) enter only with
+//!   small weights, so the equations are solved by outward Gauss–Seidel sweeps: the first
+//!   sweep builds the grid and takes the frontier's tangent line as the first guess beyond
+//!   it; each later sweep recomputes every `rho` (once, when first needed) and every `l` from
+//!   the latest values, until `|change of ln v| / (1 + |ln v|)` is below
+//!   [`EdgeOptions::tolerance`] (typically 3 to 6 sweeps).
+//! * **Stop.** The report ends at the first node at or beyond [`EdgeOptions::depth`]; the grid
+//!   continues beyond it (until `ln v` is 60 below, or more than a delay further), so that no
+//!   reported value is affected by the end of the grid.
+//!
+//! # Accuracy
+//!
+//! The problem amplifies relative errors outward: `delta l(t) ~ n delta l(t+1)`, while `l`
+//! itself grows by about `n` per delay, so the *relative* error of `ln v` is roughly
+//! preserved. An error `eps` in the spectral `v` at the start therefore becomes about
+//! `eps ln v / ln v(t_0)` in `v` far out. Starting near 1% of the peak (where the spectral
+//! relative error is about `1e-14`) keeps that near `1e-12` at `1e-300`; quadrature and
+//! round-off add about `1e-16 |ln v|` per delay. See the tests (`edge_tests.rs`) for the
+//! measured overlap with the spectral wave, step-halving convergence and the comparison with
+//! the simulated chain.
+//!
+//! # Cost
+//!
+//! About `|ln v| / step` nodes in the far field plus `1/max_step` per delay near the start,
+//! each costing a few dozen interval integrals; `n = 3/2` down to `1e-300` is a few
+//! milliseconds in a release build.
+
+mod march;
+mod quadrature;
+
+use serde::Serialize;
+
+use super::Wave;
+use crate::error::{Error, Result};
+use march::{Setup, Stop};
+use quadrature::Interpolant;
+
+/// Nodes each side of an interval in the local interpolants (degree `2q - 1`).
+const HALF_STENCIL: usize = 4;
+/// Gauss–Legendre points per interval.
+const GAUSS_POINTS: usize = 8;
+/// Beyond the reported end, the grid goes on until `ln v` is this much lower.
+const MARGIN: f64 = 60.0;
+/// The most grid nodes a request may need.
+const MAX_NODES: usize = 2_000_000;
+
+/// How far out to go.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Depth {
+    /// Until `ln v(t)` is at or below this (for example `-300 ln 10` for `v = 1e-300`; values
+    /// far below the floating-point range are fine).
+    LnVelocity(f64),
+    /// Until `t` is at or below this time (before the start of the march).
+    Time(f64),
+}
+
+/// Settings for [`Wave::leading_edge`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct EdgeOptions {
+    /// Default `LnVelocity(-300 ln 10)`, i.e. `v = 1e-300`.
+    pub depth: Depth,
+    /// The march starts where the spectral `v` is this fraction of its peak, in
+    /// `[1e-10, 0.5]`. Default `1e-2`: the spectral values there have a relative error of
+    /// about `1e-14`, and the overlap down to `1e-10` of the peak checks the march.
+    pub start_fraction: f64,
+    /// The change of `ln v` per step, in `(0, 4]`. Default 1.
+    pub step: f64,
+    /// The largest step in `t` (near the start, where `ln v` changes slowly), in
+    /// `(0, 1/4]`. Default `1/16`.
+    pub max_step: f64,
+    /// The overlap is compared where the spectral `v` is at least this fraction of its
+    /// peak, in `(0, start_fraction)`. Default `1e-7`, where its own relative error is about
+    /// `1e-9`.
+    pub overlap_floor: f64,
+    /// Sweeps stop when no `ln v` changes by more than this times `1 + |ln v|`. Default
+    /// `1e-14`.
+    pub tolerance: f64,
+    /// Default 50.
+    pub max_sweeps: usize,
+}
+
+impl Default for EdgeOptions {
+    fn default() -> Self {
+        EdgeOptions {
+            depth: Depth::LnVelocity(-300.0 * std::f64::consts::LN_10),
+            start_fraction: 1e-2,
+            step: 1.0,
+            max_step: 1.0 / 16.0,
+            overlap_floor: 1e-7,
+            tolerance: 1e-14,
+            max_sweeps: 50,
+        }
+    }
+}
+
+/// The march against the spectral wave on the part of the edge both describe.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Overlap {
+    /// The compared nodes lie in `[from, to]`, `to` the start of the march and `from` where
+    /// the spectral `v` falls below [`EdgeOptions::overlap_floor`] of its peak.
+    pub from: f64,
+    pub to: f64,
+    /// Number of nodes compared.
+    pub points: usize,
+    /// `max |v_edge / v_spectral - 1|` over those nodes.
+    pub relative_error: f64,
+    /// `max |v_edge - v_spectral| / v(0)` over every reported node, the spectral wave's own
+    /// (absolute) accuracy included.
+    pub absolute_error: f64,
+    /// `max |R_edge / R_spectral - 1|` for the compression over the same nodes.
+    pub compression_error: f64,
+}
+
+/// The leading edge `t <= start` of the wave, as `(t, ln v)` at the march's nodes.
+#[derive(Clone, Debug, Serialize)]
+pub struct Edge {
+    pub n: f64,
+    /// Increasing, from the far end (`end`) to `start`.
+    pub t: Vec<f64>,
+    /// `ln v(t)`; the value at `start` is the spectral wave's.
+    pub ln_v: Vec<f64>,
+    /// `ln R(t)`, `R(t) = u(t+1) - u(t)`.
+    pub ln_compression: Vec<f64>,
+    /// Where the march starts (the spectral `v` is `start_fraction` of its peak).
+    pub start: f64,
+    /// The last node reported, the first at or beyond the requested depth.
+    pub end: f64,
+    /// `v(0)` of the spectral wave.
+    pub peak_velocity: f64,
+    /// [`Overlap::relative_error`], the headline check.
+    pub overlap_error: f64,
+    pub overlap: Overlap,
+    /// Gauss–Seidel sweeps after the first.
+    pub sweeps: usize,
+    /// The last sweep's largest `|change of ln v| / (1 + |ln v|)`.
+    pub sweep_change: f64,
+    /// Nodes of the whole grid, spectral ones and the margin beyond `end` included.
+    pub grid_nodes: usize,
+    /// The largest change of `ln v` between neighbouring reported nodes.
+    pub largest_step: f64,
+}
+
+impl Wave {
+    /// The leading edge from where the spectral wave is `options.start_fraction` of its
+    /// peak out to `options.depth`; see the [module docs](crate::numeric::wave::edge) for the method.
+    ///
+    /// Fails with [`Error::InvalidInput`] for options out of range or a depth that is not
+    /// beyond the start, and with [`Error::Numeric`] if the sweeps do not converge.
+    pub fn leading_edge(&self, options: &EdgeOptions) -> Result<Edge> {
+        validate(options)?;
+        let peak = self.peak_velocity;
+        let start = self.crossing(options.start_fraction * peak)?;
+        let h0 = options.max_step;
+        let count = ((1.0 + (2 * HALF_STENCIL + 3) as f64 * h0) / h0).ceil() as usize;
+        let mut data_t = Vec::with_capacity(count + 1);
+        let mut data_l = Vec::with_capacity(count + 1);
+        for i in (0..=count).rev() {
+            let t = start + i as f64 * h0;
+            let v = self.velocity_at(t);
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(Error::Numeric(format!(
+                    "the spectral velocity at t = {t} is {v}, not positive"
+                )));
+            }
+            data_t.push(t);
+            data_l.push(v.ln());
+        }
+        let ln_start = data_l[count];
+        let stop = match options.depth {
+            Depth::LnVelocity(target) => {
+                if !(target.is_finite() && target < ln_start) {
+                    return Err(Error::InvalidInput(format!(
+                        "the depth ln v = {target} must be a finite number below ln v at the \
+                         start, {ln_start}"
+                    )));
+                }
+                Stop::LnVelocity(target)
+            }
+            Depth::Time(time) => {
+                if !(time.is_finite() && time < start) {
+                    return Err(Error::InvalidInput(format!(
+                        "the depth t = {time} must be a finite time before the start, {start}"
+                    )));
+                }
+                Stop::Time(time)
+            }
+        };
+        let setup = Setup {
+            n: self.n,
+            data_t: &data_t,
+            data_l: &data_l,
+            step: options.step,
+            max_step: options.max_step,
+            half_stencil: HALF_STENCIL,
+            gauss_points: GAUSS_POINTS,
+            stop,
+            margin: MARGIN,
+            tolerance: options.tolerance,
+            max_sweeps: options.max_sweeps,
+            max_nodes: MAX_NODES,
+        };
+        let solution = march::solve(&setup)?;
+        let range = solution.start..=solution.end;
+        let t: Vec<f64> = solution.t[range.clone()].iter().rev().copied().collect();
+        let ln_v: Vec<f64> = solution.l[range.clone()].iter().rev().copied().collect();
+        let ln_compression: Vec<f64> = solution.rho[range].iter().rev().copied().collect();
+        if let Some(bad) = ln_compression.iter().find(|x| !x.is_finite()) {
+            return Err(Error::Numeric(format!("ln R came out as {bad}")));
+        }
+        let overlap = self.overlap(&t, &ln_v, &ln_compression, options.overlap_floor, start);
+        let largest_step = ln_v
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs())
+            .fold(0.0, f64::max);
+        Ok(Edge {
+            n: self.n,
+            start,
+            end: t[0],
+            peak_velocity: peak,
+            overlap_error: overlap.relative_error,
+            overlap,
+            sweeps: solution.sweeps,
+            sweep_change: solution.change,
+            grid_nodes: solution.t.len(),
+            largest_step,
+            t,
+            ln_v,
+            ln_compression,
+        })
+    }
+
+    /// The time `t < 0` where the spectral `v` rises through `level`, by bisection.
+    fn crossing(&self, level: f64) -> Result<f64> {
+        let (mut lo, mut hi) = (-self.discretization.grid.length / 2.0, 0.0);
+        if !(self.velocity_at(lo) < level && self.velocity_at(hi) > level) {
+            return Err(Error::Numeric(format!(
+                "the spectral wave does not rise through {level:e} on its domain"
+            )));
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if self.velocity_at(mid) < level {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(hi)
+    }
+
+    fn overlap(&self, t: &[f64], ln_v: &[f64], ln_r: &[f64], floor: f64, start: f64) -> Overlap {
+        let peak = self.peak_velocity;
+        let mut overlap = Overlap {
+            from: start,
+            to: start,
+            points: 0,
+            relative_error: 0.0,
+            absolute_error: 0.0,
+            compression_error: 0.0,
+        };
+        for ((&t, &l), &r) in t.iter().zip(ln_v).zip(ln_r) {
+            let v = self.velocity_at(t);
+            overlap.absolute_error = overlap.absolute_error.max((l.exp() - v).abs() / peak);
+            if v >= floor * peak {
+                overlap.from = overlap.from.min(t);
+                overlap.points += 1;
+                let relative = (l - v.ln()).exp_m1().abs();
+                overlap.relative_error = overlap.relative_error.max(relative);
+                let compression = self.compression_at(t);
+                let relative = (r - compression.ln()).exp_m1().abs();
+                overlap.compression_error = overlap.compression_error.max(relative);
+            }
+        }
+        overlap
+    }
+}
+
+impl Edge {
+    /// `ln v(t)` for `t` in `[end, start]`, from the degree-7 polynomial through the 8
+    /// nearest nodes (its error is far below that of the values themselves).
+    pub fn ln_velocity_at(&self, t: f64) -> Result<f64> {
+        interpolate(&self.t, &self.ln_v, t)
+    }
+
+    /// `v(t) = exp(ln v(t))`; zero where that is below the floating-point range.
+    pub fn velocity_at(&self, t: f64) -> Result<f64> {
+        self.ln_velocity_at(t).map(f64::exp)
+    }
+
+    /// `ln R(t)` for `t` in `[end, start]`, interpolated like [`Edge::ln_velocity_at`].
+    pub fn ln_compression_at(&self, t: f64) -> Result<f64> {
+        interpolate(&self.t, &self.ln_compression, t)
+    }
+
+    /// The time in `[end, start]` where `ln v` equals `ln_v`, by bisection on the
+    /// interpolant (`ln v` increases with `t` here).
+    pub fn time_at_ln_velocity(&self, ln_v: f64) -> Result<f64> {
+        let (first, last) = (self.ln_v[0], self.ln_v[self.ln_v.len() - 1]);
+        if !(ln_v >= first && ln_v <= last) {
+            return Err(Error::InvalidInput(format!(
+                "ln v = {ln_v} is outside the edge's range [{first}, {last}]"
+            )));
+        }
+        let (mut lo, mut hi) = (self.t[0], self.t[self.t.len() - 1]);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if self.ln_velocity_at(mid)? < ln_v {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(0.5 * (lo + hi))
+    }
+}
+
+/// The local interpolant of `y` on the increasing nodes `x` at `at`.
+fn interpolate(x: &[f64], y: &[f64], at: f64) -> Result<f64> {
+    let len = x.len();
+    if len == 0 || !(at >= x[0] && at <= x[len - 1]) {
+        return Err(Error::InvalidInput(format!(
+            "t = {at} is outside the edge's range [{}, {}]",
+            x.first().copied().unwrap_or(f64::NAN),
+            x.last().copied().unwrap_or(f64::NAN)
+        )));
+    }
+    let width = (2 * HALF_STENCIL).min(len);
+    let above = x.partition_point(|&s| s <= at).clamp(1, len);
+    let lo = above
+        .saturating_sub(HALF_STENCIL)
+        .min(len - width);
+    let p = Interpolant::new(&x[lo..lo + width]);
+    Ok(p.eval(&y[lo..lo + width], at))
+}
+
+fn validate(options: &EdgeOptions) -> Result<()> {
+    let bad = |message: String| Err(Error::InvalidInput(message));
+    let o = options;
+    if !(o.start_fraction >= 1e-10 && o.start_fraction <= 0.5) {
+        return bad(format!(
+            "the start fraction must lie in [1e-10, 0.5], got {}",
+            o.start_fraction
+        ));
+    }
+    if !(o.step > 0.0 && o.step <= 4.0) {
+        return bad(format!("the step in ln v must lie in (0, 4], got {}", o.step));
+    }
+    if !(o.max_step > 0.0 && o.max_step <= 0.25) {
+        return bad(format!(
+            "the largest step in t must lie in (0, 1/4], got {}",
+            o.max_step
+        ));
+    }
+    if !(o.overlap_floor > 0.0 && o.overlap_floor < o.start_fraction) {
+        return bad(format!(
+            "the overlap floor must lie in (0, start fraction), got {}",
+            o.overlap_floor
+        ));
+    }
+    if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
+        return bad(format!(
+            "the tolerance must be a positive number, got {}",
+            o.tolerance
+        ));
+    }
+    if o.max_sweeps == 0 {
+        return bad("at least one sweep is needed".into());
+    }
+    Ok(())
+}

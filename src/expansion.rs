@@ -83,7 +83,7 @@ impl Expansion {
 
     /// Sets `W_m` (`m` even and positive) and forgets every stage that depends on it.
     pub fn set_w(&mut self, m: usize, p: Poly) {
-        assert!(m % 2 == 0 && m > 0, "W has even orders only, W_0 is fixed");
+        assert!(m.is_multiple_of(2) && m > 0, "W has even orders only, W_0 is fixed");
         if self.w.len() <= m {
             self.w.resize(m + 1, Poly::zero());
         }

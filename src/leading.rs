@@ -164,7 +164,7 @@ fn divisors(n: u64) -> Vec<u64> {
     let mut out = Vec::new();
     let mut d = 1;
     while d * d <= n {
-        if n % d == 0 {
+        if n.is_multiple_of(d) {
             out.push(d);
             if d * d != n {
                 out.push(n / d);

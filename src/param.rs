@@ -91,17 +91,21 @@ impl Parameterization {
         }
     }
 
-    /// The `e > 0` at which this parameterisation gives `n` (requires `n > 1`).
-    pub fn e_of_n(self, n: f64) -> Result<f64, Error> {
+    /// The `e^2` at which this parameterisation gives `n` (requires `n > 1`).
+    pub fn e_squared_of_n(self, n: f64) -> Result<f64, Error> {
         if !n.is_finite() || n <= 1.0 {
             return Err(Error::InvalidInput(format!("n must be a finite number greater than 1, got {n}")));
         }
-        let x = match self {
+        Ok(match self {
             Parameterization::Paper => (n - 1.0) / (n + 1.0),
             Parameterization::Linear => n - 1.0,
             Parameterization::Exp => n.ln(),
-        };
-        Ok(x.sqrt())
+        })
+    }
+
+    /// The `e > 0` at which this parameterisation gives `n` (requires `n > 1`).
+    pub fn e_of_n(self, n: f64) -> Result<f64, Error> {
+        self.e_squared_of_n(n).map(f64::sqrt)
     }
 }
 

@@ -201,10 +201,10 @@ impl Poly {
     /// `sum_k c_k p_k^(j_k) / j_k!` for terms `(c_k, j_k, p_k)`, reduced once at the end.
     pub fn derivative_combination<'a>(terms: impl IntoIterator<Item = (&'a Rat, usize, &'a Poly)>) -> Poly {
         let terms: Vec<_> = terms.into_iter().filter(|(c, j, p)| !c.is_zero() && p.len() > *j).collect();
-        if let [(c, 0, p)] = terms.as_slice() {
-            if c.is_one() {
-                return (*p).clone();
-            }
+        if let [(c, 0, p)] = terms.as_slice()
+            && c.is_one()
+        {
+            return (*p).clone();
         }
         let dens: Vec<Den> = terms.iter().map(|(c, _, p)| if c.denom().is_one() { p.den.clone() } else { p.den.mul(&Den::new(c.denom())) }).collect();
         let den = dens.iter().fold(Den::one(), |l, d| l.lcm(d));
@@ -213,14 +213,13 @@ impl Poly {
         for ((c, j, p), d) in terms.into_iter().zip(&dens) {
             let factor = den.quotient(d) * c.numer();
             let mut binom = Int::one();
-            for i in 0..p.len() - j {
+            for (i, (acc, x)) in num.iter_mut().zip(&p.num[j..]).enumerate() {
                 // binom(i + j, j), from binom(i + j - 1, j).
                 if i > 0 && j > 0 {
                     binom = binom * Int::from(i + j) / Int::from(i);
                 }
-                let x = &p.num[i + j];
                 if !x.is_zero() {
-                    num[i] += if j == 0 { x * &factor } else { x * &binom * &factor };
+                    *acc += if j == 0 { x * &factor } else { x * &binom * &factor };
                 }
             }
         }

@@ -23,6 +23,8 @@ pub enum Command {
     CheckPaper(CheckPaperArgs),
     /// Write a standalone LaTeX document with the series.
     Latex(LatexArgs),
+    /// The small parameter e that gives a force exponent n, for each parameterisation.
+    Param(ParamArgs),
     /// Evaluate the truncated asymptotic velocity v(t) (and optionally R(t), R(t)^n).
     Eval(EvalArgs),
     /// Compute the exact travelling wave from the advance-delay equation (no asymptotics).
@@ -254,4 +256,14 @@ pub struct PlotArgs {
     /// Coefficients used by Figs. 9 and 10 (V2..V2K).
     #[arg(long, short = 'k', value_name = "K", default_value_t = solitary::figures::DEFAULT_ORDER)]
     pub order: usize,
+}
+
+#[derive(Args)]
+pub struct ParamArgs {
+    /// Exponent of the force law, n > 1.
+    #[arg(long)]
+    pub n: f64,
+    /// Print as JSON.
+    #[arg(long)]
+    pub json: bool,
 }

@@ -8,7 +8,7 @@ use solitary::param::Parameterization;
 use solitary::verify;
 
 use super::Outcome;
-use super::args::{CheckPaperArgs, CoeffsArgs, LatexArgs, SeriesArgs, VerifyArgs};
+use super::args::{CheckPaperArgs, CoeffsArgs, LatexArgs, ParamArgs, SeriesArgs, VerifyArgs};
 use super::output::emit;
 
 /// Orders from which progress is reported on stderr.
@@ -129,4 +129,24 @@ pub fn check_paper(a: CheckPaperArgs) -> Result<Outcome> {
     };
     emit(&text, None)?;
     Ok(if check.passed() { Outcome::Success } else { Outcome::CheckFailed })
+}
+
+pub fn param(a: ParamArgs) -> Result<Outcome> {
+    let rows: Vec<(Parameterization, f64)> =
+        Parameterization::ALL.iter().map(|&p| p.e_squared_of_n(a.n).map(|x| (p, x))).collect::<Result<_>>()?;
+    let text = if a.json {
+        let list: Vec<_> = rows
+            .iter()
+            .map(|(p, x)| serde_json::json!({"parameterization": p.name(), "n_of_e": p.formula(), "e": x.sqrt(), "e_squared": x}))
+            .collect();
+        serde_json::to_string_pretty(&serde_json::json!({"n": a.n, "parameterizations": list})).expect("finite") + "\n"
+    } else {
+        let mut s = format!("n = {}\n", a.n);
+        for (p, x) in &rows {
+            s += &format!("  {:<7} n = {:<16} e = {:<20} e^2 = {x}\n", p.name(), p.formula(), x.sqrt());
+        }
+        s
+    };
+    emit(&text, None)?;
+    Ok(Outcome::Success)
 }

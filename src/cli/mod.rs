@@ -46,6 +46,7 @@ pub fn run() -> ExitCode {
         Command::Verify(a) => engine::verify(a),
         Command::CheckPaper(a) => engine::check_paper(a),
         Command::Latex(a) => engine::latex(a),
+        Command::Param(a) => engine::param(a),
         Command::Eval(a) => numeric::eval(a),
         Command::Wave(a) => numeric::wave(a),
         Command::Simulate(a) => numeric::simulate(a),

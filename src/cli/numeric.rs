@@ -26,12 +26,19 @@ pub fn eval(a: EvalArgs) -> Result<Outcome> {
     }
     let v: Vec<f64> = times.iter().map(|&t| f.velocity(t)).collect();
     if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-        let turn = f.turning_point().map_or(String::new(), |t| format!(", it grows for |t| > {t:.4}"));
-        return Err(Error::Numeric(format!(
-            "v({}) overflows: truncated after V{} the exponent has a positive leading coefficient{turn}",
-            times[i],
-            2 * a.order
-        )));
+        let t = times[i];
+        let reason = match f.turning_point() {
+            Some(turn) if t.abs() > turn => format!(
+                "truncated after V{} the exponent has a positive leading coefficient and grows for |t| > {turn:.4}",
+                2 * a.order
+            ),
+            _ => format!(
+                "the exponent exceeds the double range: at n = {} the divergent series truncated after V{} is far past its best truncation",
+                a.n,
+                2 * a.order
+            ),
+        };
+        return Err(Error::Numeric(format!("v({t}) overflows: {reason}")));
     }
     let (r, force): (Vec<f64>, Vec<f64>) = if a.compression {
         times.iter().map(|&t| { let r = f.compression(t); (r, r.powf(a.n)) }).unzip()

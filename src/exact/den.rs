@@ -70,7 +70,7 @@ fn valuation(x: &BigUint, prime: Prime, cap: u32) -> u32 {
         let r = rem_word(cur, prime.pk);
         if r != 0 {
             let mut r = r;
-            while e < cap && r % u64::from(prime.p) == 0 {
+            while e < cap && r.is_multiple_of(u64::from(prime.p)) {
                 r /= u64::from(prime.p);
                 e += 1;
             }

@@ -103,7 +103,7 @@ mod tests {
                 for _ in 0..words {
                     x = (x << 53) + BigInt::from(lcg(seed));
                 }
-                if lcg(seed) % 3 == 0 { -x } else if lcg(seed) % 7 == 0 { BigInt::zero() } else { x }
+                if lcg(seed).is_multiple_of(3) { -x } else if lcg(seed).is_multiple_of(7) { BigInt::zero() } else { x }
             })
             .collect()
     }

@@ -2,23 +2,48 @@
 //!
 //! **Accuracy.** Summing `sum_k e^2k V_2k(e t)` in floating point would add terms of both signs
 //! from different orders and lose digits to cancellation. Instead the exponent is assembled
-//! exactly: with `e^2` known as a rational (exactly, for the `paper` and `linear`
-//! parameterisations, from the binary value of `n`), `W(e t) = sum_j d_j t^(2j)` with rational
-//! `d_j = e^(2j) sum_k e^(2k) [tau^(2j)] V_2k`, and each `d_j` is rounded to `f64` once. The
+//! before any rounding: with `e^2` known as a rational (exactly, for the `paper` and `linear`
+//! parameterisations, from the binary value of `n`), `W(e t) = sum_j d_j t^(2j)` with
+//! `d_j = e^(2j) sum_k e^(2k) [tau^(2j)] V_2k` formed from the exact coefficients in fixed-point
+//! arithmetic with more than a hundred guard bits, and each `d_j` is rounded to `f64` once. The
 //! only floating-point work left is one Horner pass in `t^2` and one `exp`, both accurate to a
 //! few ulps relative to `|W|`. Where `exp` underflows the result is exactly `0.0`. (For
 //! `n = exp(e^2)`, `e^2 = ln n` is irrational; it is rounded once and the rest is the same.)
 
 use crate::coefficients::Coefficients;
 use crate::error::{Error, Result};
-use crate::exact::{Rat, ToPrimitive};
-use crate::numeric::mp::gauss_legendre;
+use crate::exact::Rat;
+use crate::numeric::mp::{Fixed, gauss_legendre};
 use crate::param::Parameterization;
-use crate::poly::Poly;
 
 /// Gauss–Legendre points for `R(t) = int_t^{t+1} v`: `v` is entire and varies on the scale
 /// `1/e >= 1`, so this many nodes reach double precision.
 const QUADRATURE_NODES: usize = 24;
+
+/// `d_j = sum_k e^(2(k+j)) [tau^(2j)] V_2k` in fixed point, each rounded to `f64` once.
+///
+/// The fixed-point precision covers the smallest power of `e^2` that occurs plus 128 guard
+/// bits, so the partial sums (which may cancel to many digits) carry far more precision than
+/// the result needs; exact rational arithmetic would give the same doubles at much greater
+/// cost when `e^2` has a large denominator (as the binary value of `n` gives it).
+fn assemble(c: &Coefficients, order: usize, e2: &Rat) -> Vec<f64> {
+    let top_power = (0..=order).map(|k| k + c.term(k).len() / 2).max().unwrap_or(0);
+    let e2_bits = (e2.denom().bits() as f64 - e2.numer().bits() as f64 + 1.0).max(1.0);
+    let bits = 128 + (e2_bits * top_power as f64) as u32 + 64;
+    let x = Fixed::from_rat(e2, bits);
+    let mut powers = vec![Fixed::from_int(1, bits)];
+    for m in 1..=top_power {
+        powers.push(&powers[m - 1] * &x);
+    }
+    let terms = (0..=order).map(|k| c.term(k).len().div_ceil(2)).max().unwrap_or(0);
+    let mut d = vec![Fixed::zero(bits); terms];
+    for k in 0..=order {
+        for (j, coeff) in c.term(k).coeffs().iter().step_by(2).enumerate() {
+            d[j] = &d[j] + &(&Fixed::from_rat(coeff, bits) * &powers[k + j]);
+        }
+    }
+    d.iter().map(Fixed::to_f64).collect()
+}
 
 /// The truncated asymptotic velocity for one `n`, optionally rescaled.
 #[derive(Clone, Debug)]
@@ -51,19 +76,7 @@ impl Formula {
             Parameterization::Linear => Rat::from_float(n).expect("finite") - Rat::from_integer(1.into()),
             Parameterization::Exp => Rat::from_float(e * e).expect("finite"),
         };
-        let mut power = Rat::from_integer(1.into());
-        let mut terms = Vec::with_capacity(order + 1);
-        for k in 0..=order {
-            terms.push(c.term(k).scale(&power));
-            power *= &e2;
-        }
-        let w: Poly = Poly::sum(&terms);
-        let mut e2j = Rat::from_integer(1.into());
-        let mut exponent = Vec::new();
-        for j in (0..w.len()).step_by(2) {
-            exponent.push((w.coeff(j) * &e2j).to_f64().unwrap_or(f64::NAN));
-            e2j *= &e2;
-        }
+        let exponent = assemble(c, order, &e2);
         if exponent.iter().any(|x| !x.is_finite()) {
             return Err(Error::Numeric(format!("the exponent at n = {n} does not fit in double precision")));
         }

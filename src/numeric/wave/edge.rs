@@ -94,7 +94,7 @@ use march::{Setup, Stop};
 use quadrature::Interpolant;
 
 /// Nodes each side of an interval in the local interpolants (degree `2q - 1`).
-const HALF_STENCIL: usize = 4;
+const HALF_STENCIL: usize = 6;
 /// Gauss–Legendre points per interval.
 const GAUSS_POINTS: usize = 8;
 /// Beyond the reported end, the grid goes on until `ln v` is this much lower.
@@ -124,8 +124,10 @@ pub struct EdgeOptions {
     /// The change of `ln v` per step, in `(0, 4]`. Default 1.
     pub step: f64,
     /// The largest step in `t` (near the start, where `ln v` changes slowly), in
-    /// `(0, 1/4]`. Default `1/16`.
-    pub max_step: f64,
+    /// `(0, 1/4]`. Default `None`: `min(1/16, 2/3 h)` with `h` the spectral grid's spacing,
+    /// which resolves `ln v` near the crest as finely as the spectral wave does (`1/16` for
+    /// `n = 1.5`, `1/33` for `n = 3`).
+    pub max_step: Option<f64>,
     /// The overlap is compared where the spectral `v` is at least this fraction of its
     /// peak, in `(0, start_fraction)`. Default `1e-7`, where its own relative error is about
     /// `1e-9`.
@@ -143,7 +145,7 @@ impl Default for EdgeOptions {
             depth: Depth::LnVelocity(-300.0 * std::f64::consts::LN_10),
             start_fraction: 1e-2,
             step: 1.0,
-            max_step: 1.0 / 16.0,
+            max_step: None,
             overlap_floor: 1e-7,
             tolerance: 1e-14,
             max_sweeps: 50,
@@ -208,7 +210,9 @@ impl Wave {
         validate(options)?;
         let peak = self.peak_velocity;
         let start = self.crossing(options.start_fraction * peak)?;
-        let h0 = options.max_step;
+        let h0 = options
+            .max_step
+            .unwrap_or_else(|| (2.0 / 3.0 * self.discretization.grid.spacing).min(1.0 / 16.0));
         let count = ((1.0 + (2 * HALF_STENCIL + 3) as f64 * h0) / h0).ceil() as usize;
         let mut data_t = Vec::with_capacity(count + 1);
         let mut data_l = Vec::with_capacity(count + 1);
@@ -248,7 +252,7 @@ impl Wave {
             data_t: &data_t,
             data_l: &data_l,
             step: options.step,
-            max_step: options.max_step,
+            max_step: h0,
             half_stencil: HALF_STENCIL,
             gauss_points: GAUSS_POINTS,
             stop,
@@ -409,10 +413,11 @@ fn validate(options: &EdgeOptions) -> Result<()> {
     if !(o.step > 0.0 && o.step <= 4.0) {
         return bad(format!("the step in ln v must lie in (0, 4], got {}", o.step));
     }
-    if !(o.max_step > 0.0 && o.max_step <= 0.25) {
+    if let Some(h) = o.max_step
+        && !(h > 0.0 && h <= 0.25)
+    {
         return bad(format!(
-            "the largest step in t must lie in (0, 1/4], got {}",
-            o.max_step
+            "the largest step in t must lie in (0, 1/4], got {h}"
         ));
     }
     if !(o.overlap_floor > 0.0 && o.overlap_floor < o.start_fraction) {

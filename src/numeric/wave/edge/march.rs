@@ -2,7 +2,8 @@
 //!
 //! Nodes are stored in outward order: index 0 is the highest time, `t` decreases with the
 //! index. Nodes `0..=start` carry the spectral wave; the rest are unknowns. Interval `m` is
-//! `[t[m+1], t[m]]`.
+//! `[t[m+1], t[m]]`; its interpolant uses the `2q` nodes around it (within the spectral
+//! nodes for an interval among them).
 
 use super::super::anderson::Anderson;
 use super::quadrature::{Gauss, Interpolant, LogSum};
@@ -13,10 +14,26 @@ use crate::error::{Error, Result};
 /// `1e-17` of the total.
 const CUT: f64 = 42.0;
 
+/// `rho[j]` is recomputed as the frontier moves while more than `e^-FUZZY` of it comes
+/// from beyond the frontier (only near the start, where `R(t)` still feels `v` well below
+/// `t + 1`); otherwise a value computed a delay ahead of the frontier would lag by a sweep.
+const FUZZY: f64 = 7.0;
+
 /// Differences kept by the Anderson mixing of the sweeps.
 const MIXING_DEPTH: usize = 4;
+/// Below this change the sweeps are no longer mixed.
+const MIXING_FLOOR: f64 = 1e-10;
 
-/// `rho[j]` has not been computed.
+pub(crate) static COUNT_RHO: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub(crate) static COUNT_L: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub(crate) static COUNT_R: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub(crate) static COUNT_T: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub(crate) fn counts() -> (usize, usize, usize, usize) {
+    use std::sync::atomic::Ordering::Relaxed;
+    (COUNT_RHO.swap(0, Relaxed), COUNT_L.swap(0, Relaxed), COUNT_R.swap(0, Relaxed), COUNT_T.swap(0, Relaxed))
+}
+
+/// `rho[j]` has not been computed in any sweep.
 const NEVER: u32 = u32::MAX;
 /// `rho[j]` depends on spectral data only and is final.
 const FINAL: u32 = u32::MAX - 1;
@@ -61,34 +78,38 @@ pub(super) struct Solution {
     /// Sweeps after the first (grid-building) one.
     pub(super) sweeps: usize,
     /// The largest `|change of ln v| / (1 + |ln v|)` in the last sweep, over the reported
-    /// nodes and the interpolation stencil beyond them.
+    /// nodes and the interpolation stencils beyond them.
     pub(super) change: f64,
 }
-
-/// A cached interval integral and the stencil and time it was computed with.
-#[derive(Clone, Copy)]
-struct Cached {
-    value: f64,
-    stamp: u64,
-    lo: usize,
-    hi: usize,
-}
-
-const EMPTY: Cached = Cached {
-    value: 0.0,
-    stamp: 0,
-    lo: 0,
-    hi: 0,
-};
 
 /// The interpolation weights of one interval's stencil at its Gauss points, row by row.
 #[derive(Clone)]
 struct Basis {
     lo: usize,
     hi: usize,
+    a: f64,
+    b: f64,
     ln_half: f64,
     weights: Vec<f64>,
 }
+
+impl Basis {
+    fn fits(basis: &Option<Basis>, lo: usize, hi: usize, a: f64, b: f64) -> bool {
+        matches!(basis, Some(x) if x.lo == lo && x.hi == hi && x.a == a && x.b == b)
+    }
+}
+
+/// A cached interval integral.
+#[derive(Clone, Copy)]
+struct Cached {
+    value: f64,
+    dirty: bool,
+}
+
+const DIRTY: Cached = Cached {
+    value: f64::NAN,
+    dirty: true,
+};
 
 struct March {
     n: f64,
@@ -100,17 +121,19 @@ struct March {
     t: Vec<f64>,
     l: Vec<f64>,
     rho: Vec<f64>,
-    l_stamp: Vec<u64>,
-    rho_stamp: Vec<u64>,
+    /// The sweep in which `rho[j]` was last computed, the frontier then, and whether values
+    /// beyond that frontier carried more than `e^-FUZZY` of it.
     rho_sweep: Vec<u32>,
-    /// The frontier when `rho[j]` was computed, and whether values beyond it mattered.
     rho_front: Vec<usize>,
     rho_fuzzy: Vec<bool>,
-    /// Per interval: `ln int exp(l)` and `ln int exp(n rho)`, and the interpolation weights.
+    /// Per interval: `ln int exp(l)`, `ln int exp(n rho)` and the interpolation weights.
     cache_l: Vec<Cached>,
     cache_rho: Vec<Cached>,
     basis: Vec<Option<Basis>>,
-    clock: u64,
+    /// Per node: the weights for the partial interval at the top of `rho`'s integral and at
+    /// the bottom of `l`'s.
+    top_basis: Vec<Option<Basis>>,
+    bottom_basis: Vec<Option<Basis>>,
     start: usize,
     sweep: u32,
     /// While true (the first sweep), nodes are added on demand beyond the frontier.
@@ -140,6 +163,7 @@ pub(super) fn solve(setup: &Setup) -> Result<Solution> {
             )));
         }
         sweeps += 1;
+        if std::env::var("EDGE_DEBUG").is_ok() { eprintln!("before sweep {sweeps}: {:?}", counts()); }
         march.sweep()?;
         let image = scaled(&march.l[first..]);
         let change = image[..checked]
@@ -147,17 +171,27 @@ pub(super) fn solve(setup: &Setup) -> Result<Solution> {
             .zip(&x[..checked])
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
+        if std::env::var("EDGE_DEBUG").is_ok() {
+            let (mut worst, mut at) = (0.0, 0);
+            for i in 0..checked { let c = (image[i] - x[i]).abs(); if c > worst { worst = c; at = i; } }
+            eprintln!("sweep {sweeps} change {change:e} at {} t {:.3} l {:.3}", first + at, march.t[first + at], march.l[first + at]);
+        }
         if change <= setup.tolerance {
             break change;
         }
-        anderson.step(&x, &image, &mut next);
-        for (i, (y, s)) in next.iter().zip(&scale).enumerate() {
-            march.set_l(first + i, y * s);
+        if change > MIXING_FLOOR {
+            anderson.step(&x, &image, &mut next);
+        } else {
+            // Near round-off the mixing only stirs up noise; the plain sweeps contract fast.
+            next.copy_from_slice(&image);
         }
         if let Some(bad) = next.iter().find(|y| !y.is_finite()) {
             return Err(Error::Numeric(format!(
                 "the leading-edge sweeps produced {bad}"
             )));
+        }
+        for (i, (y, s)) in next.iter().zip(&scale).enumerate() {
+            march.set_l(first + i, y * s);
         }
         std::mem::swap(&mut x, &mut next);
     };
@@ -192,15 +226,14 @@ impl March {
             t: setup.data_t.to_vec(),
             l: setup.data_l.to_vec(),
             rho: vec![f64::NAN; len],
-            l_stamp: vec![1; len],
-            rho_stamp: vec![1; len],
             rho_sweep: vec![NEVER; len],
             rho_front: vec![0; len],
             rho_fuzzy: vec![false; len],
-            cache_l: vec![EMPTY; len],
-            cache_rho: vec![EMPTY; len],
+            cache_l: vec![DIRTY; len],
+            cache_rho: vec![DIRTY; len],
             basis: vec![None; len],
-            clock: 1,
+            top_basis: vec![None; len],
+            bottom_basis: vec![None; len],
             start: len - 1,
             sweep: 0,
             growing: true,
@@ -219,11 +252,13 @@ impl March {
             let value = self.compute_l(k)?;
             self.set_l(k, value);
             self.frontier = k;
-            // Everything beyond the frontier is only a guess: its tangent line.
-            let slope = self.frontier_slope();
+            // Everything beyond the frontier is only a guess, refreshed from each new value.
+            let (slope, curvature) = self.frontier_shape();
+            if std::env::var("EDGE_DEBUG").is_ok() { eprintln!("front k {k} t {:.5} l {value:.6} slope {slope:.4} curv {curvature:.4} len {}", self.t[k], self.t.len()); }
             for j in k + 1..self.t.len() {
-                let guess = value + slope * (self.t[j] - self.t[k]);
-                self.set_l(j, guess);
+            COUNT_T.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let dt = self.t[j] - self.t[k];
+                self.set_l(j, value + dt * (slope + 0.5 * curvature * dt));
             }
             match end {
                 None => {
@@ -249,14 +284,18 @@ impl March {
         self.t.truncate(len);
         self.l.truncate(len);
         self.rho.truncate(len);
-        self.l_stamp.truncate(len);
-        self.rho_stamp.truncate(len);
         self.rho_sweep.truncate(len);
         self.rho_front.truncate(len);
         self.rho_fuzzy.truncate(len);
-        self.cache_l.truncate(len);
-        self.cache_rho.truncate(len);
+        self.cache_l = vec![DIRTY; len];
+        self.cache_rho = vec![DIRTY; len];
         self.basis.truncate(len);
+        self.top_basis.truncate(len);
+        self.bottom_basis.truncate(len);
+        // Stencils near the new end are clamped differently.
+        for b in &mut self.basis[len.saturating_sub(2 * self.q + 2)..] {
+            *b = None;
+        }
         self.growing = false;
         Ok(end.unwrap_or(k))
     }
@@ -273,19 +312,30 @@ impl March {
         Ok(())
     }
 
+    /// Marks dirty the cached integrals of the intervals whose stencils contain node `k`.
+    fn touch(cache: &mut [Cached], k: usize, q: usize, stencil: impl Fn(usize) -> (usize, usize)) {
+        let reach = 2 * q;
+        for m in k.saturating_sub(reach)..(k + reach).min(cache.len()) {
+            let (lo, hi) = stencil(m);
+            if lo <= k && k <= hi {
+                cache[m].dirty = true;
+            }
+        }
+    }
+
     fn set_l(&mut self, k: usize, value: f64) {
         if value.to_bits() != self.l[k].to_bits() {
-            self.clock += 1;
             self.l[k] = value;
-            self.l_stamp[k] = self.clock;
+            let (start, len, q) = (self.start, self.t.len(), self.q);
+            Self::touch(&mut self.cache_l, k, q, |m| stencil_of(m, start, len, q));
         }
     }
 
     fn set_rho(&mut self, j: usize, value: f64) {
         if value.to_bits() != self.rho[j].to_bits() {
-            self.clock += 1;
             self.rho[j] = value;
-            self.rho_stamp[j] = self.clock;
+            let (start, len, q) = (self.start, self.t.len(), self.q);
+            Self::touch(&mut self.cache_rho, j, q, |m| stencil_of(m, start, len, q));
         }
     }
 
@@ -299,8 +349,8 @@ impl March {
 
     /// One more node beyond the last: the step makes `ln v` change by about `step`, with the
     /// slope there estimated as `n l'(t + 1)` (the far-field relation `l(t) ~ n l(t + 1)`) and
-    /// at least the slope at the frontier (`l` is concave). The value is a first guess, the
-    /// frontier's tangent line.
+    /// at least the slope at the frontier (`l` is concave). Its value is a first guess from
+    /// the frontier.
     fn grow(&mut self) -> Result<()> {
         if self.t.len() >= self.max_nodes {
             return Err(Error::InvalidInput(format!(
@@ -312,7 +362,7 @@ impl March {
         let last = self.t[self.t.len() - 1];
         let f = self.frontier;
         let tf = self.t[f];
-        let front_slope = self.frontier_slope();
+        let (front_slope, curvature) = self.frontier_shape();
         let probe = (last + 1.0).max(tf);
         let slope = (self.n * self.slope_at(probe)).max(front_slope);
         let h = if slope > 0.0 && slope.is_finite() {
@@ -321,40 +371,30 @@ impl March {
             self.max_step
         };
         let t = last - h;
-        let guess = self.l[f] + front_slope * (t - tf);
+        let dt = t - tf;
+        let guess = self.l[f] + dt * (front_slope + 0.5 * curvature * dt);
         if !(t.is_finite() && guess.is_finite() && t < last) {
             return Err(Error::Numeric(format!(
                 "the leading-edge grid stopped at t = {last} (slope {slope:e})"
             )));
         }
-        self.clock += 1;
         self.t.push(t);
         self.l.push(guess);
         self.rho.push(f64::NAN);
-        self.l_stamp.push(self.clock);
-        self.rho_stamp.push(self.clock);
         self.rho_sweep.push(NEVER);
         self.rho_front.push(0);
         self.rho_fuzzy.push(false);
-        self.cache_l.push(EMPTY);
-        self.cache_rho.push(EMPTY);
+        self.cache_l.push(DIRTY);
+        self.cache_rho.push(DIRTY);
         self.basis.push(None);
+        self.top_basis.push(None);
+        self.bottom_basis.push(None);
         Ok(())
     }
 
-    /// The nodes of the interpolant on interval `m`: `2q` around it, within the spectral
-    /// nodes for an interval among them, within the grid otherwise.
+    /// The nodes of the interpolant on interval `m`.
     fn stencil(&self, m: usize) -> (usize, usize) {
-        let top = if m < self.start {
-            self.start
-        } else {
-            self.t.len() - 1
-        };
-        let width = 2 * self.q;
-        let hi = (m + self.q).min(top);
-        let lo = hi.saturating_sub(width - 1);
-        let hi = (lo + width - 1).min(top);
-        (lo, hi)
+        stencil_of(m, self.start, self.t.len(), self.q)
     }
 
     /// The interval `m` with `t[m] >= x > t[m+1]`.
@@ -370,40 +410,42 @@ impl March {
         Ok(above - 1)
     }
 
-    /// `l'(x)` from the local interpolant (extrapolated beyond the last node).
+    /// `l'(x)` from the cubic through the four nearest nodes (only used to choose steps; a
+    /// low degree keeps it from amplifying the errors of first-sweep values).
     fn slope_at(&self, x: f64) -> f64 {
         let len = self.t.len();
         let m = self.t.partition_point(|&t| t >= x).clamp(1, len - 1) - 1;
-        let (lo, hi) = self.stencil(m);
+        let lo = m.saturating_sub(1).min(len.saturating_sub(4));
+        let hi = (lo + 3).min(len - 1);
         let p = Interpolant::new(&self.t[lo..=hi]);
         p.slope(&self.l[lo..=hi], x)
     }
 
-    /// `l'` at the frontier from the frontier and the nodes above it only (not negative).
-    fn frontier_slope(&self) -> f64 {
+    /// `l'` (not negative) and `l''` (not positive: `l` is concave ahead of the crest) at the
+    /// frontier, from the quadratic through the frontier and two nodes above it (a low
+    /// degree again, for stability).
+    fn frontier_shape(&self) -> (f64, f64) {
         let f = self.frontier;
-        let lo = (f + 1).saturating_sub(2 * self.q);
-        let p = Interpolant::new(&self.t[lo..=f]);
-        p.slope(&self.l[lo..=f], self.t[f]).max(0.0)
+        let (a, b, c) = (f, f.saturating_sub(2), f.saturating_sub(4));
+        let (ta, tb, tc) = (self.t[a], self.t[b], self.t[c]);
+        let (la, lb, lc) = (self.l[a], self.l[b], self.l[c]);
+        let ab = (lb - la) / (tb - ta);
+        let bc = (lc - lb) / (tc - tb);
+        let curvature = 2.0 * (bc - ab) / (tc - ta);
+        let slope = ab - 0.5 * curvature * (tb - ta);
+        let curvature = if curvature.is_finite() {
+            curvature.min(0.0)
+        } else {
+            0.0
+        };
+        let slope = if slope.is_finite() { slope.max(0.0) } else { 0.0 };
+        (slope, curvature)
     }
 
-    fn valid(cache: &Cached, lo: usize, hi: usize, stamps: &[u64]) -> bool {
-        cache.stamp != 0
-            && cache.lo == lo
-            && cache.hi == hi
-            && stamps[lo..=hi].iter().all(|&s| s <= cache.stamp)
-    }
-
-    /// The interpolation weights of interval `m` at its Gauss points, made once per stencil.
-    fn basis(&mut self, m: usize) -> (usize, usize) {
+    /// The weights that interpolate interval `m`'s stencil at the Gauss points of `[a, b]`.
+    fn make_basis(&self, m: usize, a: f64, b: f64) -> Basis {
+        COUNT_L.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let (lo, hi) = self.stencil(m);
-        if let Some(b) = &self.basis[m]
-            && b.lo == lo
-            && b.hi == hi
-        {
-            return (lo, hi);
-        }
-        let (a, b) = (self.t[m + 1], self.t[m]);
         let p = Interpolant::new(&self.t[lo..=hi]);
         let width = hi + 1 - lo;
         let mut weights = Vec::with_capacity(self.gauss.nodes.len() * width);
@@ -416,20 +458,23 @@ impl March {
                 unit[i] = 0.0;
             }
         }
-        self.basis[m] = Some(Basis {
+        Basis {
             lo,
             hi,
+            a,
+            b,
             ln_half: (0.5 * (b - a)).ln(),
             weights,
-        });
-        (lo, hi)
+        }
     }
 
-    /// `ln int exp(scale y)` over the whole interval `m`, `y` its interpolated node values.
-    fn whole_interval(&self, m: usize, y: &[f64], scale: f64) -> f64 {
-        let Some(b) = &self.basis[m] else {
+    /// `ln int exp(scale y)` over the basis' range, `y` (`l` or `n rho`) interpolated.
+    fn integrate(&self, basis: &Option<Basis>, of_rho: bool) -> f64 {
+        let Some(b) = basis else {
             return f64::NAN;
         };
+        let scale = if of_rho { self.n } else { 1.0 };
+        let y = if of_rho { &self.rho } else { &self.l };
         let width = b.hi + 1 - b.lo;
         let y = &y[b.lo..=b.hi];
         let mut sum = LogSum::new();
@@ -440,59 +485,79 @@ impl March {
         sum.value() + b.ln_half
     }
 
-    /// `ln int exp(scale y)` over `[a, b]` inside interval `m`.
-    fn part_of_interval(&self, m: usize, y: &[f64], scale: f64, a: f64, b: f64) -> f64 {
+    /// `ln int exp(scale y)` over the whole interval `m`.
+    fn whole_interval(&mut self, m: usize, of_rho: bool) -> f64 {
         let (lo, hi) = self.stencil(m);
-        let p = Interpolant::new(&self.t[lo..=hi]);
-        let y = &y[lo..=hi];
-        self.gauss.ln_integral(a, b, |x| scale * p.eval(y, x))
+        let (a, b) = (self.t[m + 1], self.t[m]);
+        if !Basis::fits(&self.basis[m], lo, hi, a, b) {
+            self.basis[m] = Some(self.make_basis(m, a, b));
+        }
+        self.integrate(&self.basis[m], of_rho)
+    }
+
+    /// `ln int exp(l)` over `[t[m+1], top]`, the top of node `j`'s `rho` integral.
+    fn top_part(&mut self, j: usize, m: usize, top: f64) -> f64 {
+        let (lo, hi) = self.stencil(m);
+        let a = self.t[m + 1];
+        if !Basis::fits(&self.top_basis[j], lo, hi, a, top) {
+            self.top_basis[j] = Some(self.make_basis(m, a, top));
+        }
+        self.integrate(&self.top_basis[j], false)
+    }
+
+    /// `ln int exp(n rho)` over `[bottom, t[m]]`, the bottom of node `k`'s `l` integral.
+    fn bottom_part(&mut self, k: usize, m: usize, bottom: f64) -> f64 {
+        let (lo, hi) = self.stencil(m);
+        let b = self.t[m];
+        if !Basis::fits(&self.bottom_basis[k], lo, hi, bottom, b) {
+            self.bottom_basis[k] = Some(self.make_basis(m, bottom, b));
+        }
+        self.integrate(&self.bottom_basis[k], true)
     }
 
     /// `ln int exp(l)` over interval `m`, cached.
     fn interval_l(&mut self, m: usize) -> Result<f64> {
-        self.ensure_len(m + self.q + 1)?;
-        let (lo, hi) = self.basis(m);
-        if !Self::valid(&self.cache_l[m], lo, hi, &self.l_stamp) {
-            let value = self.whole_interval(m, &self.l, 1.0);
+        if self.growing {
+            self.ensure_len(m + self.q + 1)?;
+        }
+        if self.cache_l[m].dirty {
+            let value = self.whole_interval(m, false);
             self.cache_l[m] = Cached {
                 value,
-                stamp: self.clock,
-                lo,
-                hi,
+                dirty: false,
             };
         }
         Ok(self.cache_l[m].value)
     }
 
-    /// `ln int exp(n rho)` over interval `m`, cached.
-    fn interval_rho(&mut self, m: usize) -> Result<f64> {
-        self.ensure_len(m + self.q + 1)?;
-        let (lo, hi) = self.basis(m);
-        for j in lo..=hi {
-            self.ensure_rho(j)?;
+    /// `ln int exp(n rho)` over interval `m`, cached; `strict` as for [`March::ensure_rho`].
+    fn interval_rho(&mut self, m: usize, strict: bool) -> Result<f64> {
+        if self.growing {
+            self.ensure_len(m + self.q + 1)?;
         }
-        if !Self::valid(&self.cache_rho[m], lo, hi, &self.rho_stamp) {
-            let value = self.whole_interval(m, &self.rho, self.n);
+        let (lo, hi) = self.stencil(m);
+        for j in lo..=hi {
+            self.ensure_rho(j, strict)?;
+        }
+        if self.cache_rho[m].dirty {
+            let value = self.whole_interval(m, true);
             self.cache_rho[m] = Cached {
                 value,
-                stamp: self.clock,
-                lo,
-                hi,
+                dirty: false,
             };
         }
         Ok(self.cache_rho[m].value)
     }
 
     /// `rho[j]` up to date: computed once for good on the spectral nodes; elsewhere once per
-    /// sweep, and again whenever the frontier has moved if it depended on values beyond
-    /// the frontier by more than `e^-CUT` of itself (near the start, where `R(t)` still
-    /// feels `v` well below `t + 1`).
-    fn ensure_rho(&mut self, j: usize) -> Result<()> {
+    /// sweep, and, if `strict`, again whenever the frontier has moved if it depended on
+    /// values beyond the frontier by more than `e^-FUZZY` of itself.
+    fn ensure_rho(&mut self, j: usize, strict: bool) -> Result<()> {
         let done = if j <= self.start {
             self.rho_sweep[j] == FINAL
         } else {
             self.rho_sweep[j] == self.sweep
-                && !(self.rho_fuzzy[j] && self.rho_front[j] != self.frontier)
+                && !(strict && self.rho_fuzzy[j] && self.rho_front[j] != self.frontier)
         };
         if !done {
             let (value, fuzzy) = self.compute_rho(j)?;
@@ -506,21 +571,23 @@ impl March {
 
     /// `rho(t_j) = ln R(t_j) = ln int_{t_j}^{t_j + 1} v`, summed from the top down; also
     /// whether the intervals whose interpolants reach beyond the frontier carry more than
-    /// `e^-CUT` of it.
+    /// `e^-FUZZY` of it.
     fn compute_rho(&mut self, j: usize) -> Result<(f64, bool)> {
+        COUNT_RHO.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let top = self.t[j] + 1.0;
         let i = self.interval_of(top)?;
         self.ensure_len(i + self.q + 1)?;
         let uncertain_from = self.frontier.saturating_sub(self.q);
         let mut sum = LogSum::new();
         let mut uncertain = LogSum::new();
-        let first = self.part_of_interval(i, &self.l, 1.0, self.t[i + 1], top);
+        let first = self.top_part(j, i, top);
         sum.add(first);
         if i >= uncertain_from {
             uncertain.add(first);
         }
         for m in i + 1..j {
             let term = self.interval_l(m)?;
+            COUNT_T.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             sum.add(term);
             if m >= uncertain_from {
                 uncertain.add(term);
@@ -530,13 +597,14 @@ impl March {
             }
         }
         let value = finite(sum.value(), "ln R", self.t[j])?;
-        Ok((value, uncertain.value() > value - CUT))
+        Ok((value, uncertain.value() > value - FUZZY))
     }
 
     /// `l(t_k) = ln v(t_k) = ln int_{t_k - 1}^{t_k} R^n`, summed from the top down.
     fn compute_l(&mut self, k: usize) -> Result<f64> {
         let bottom = self.t[k] - 1.0;
         let mut sum = LogSum::new();
+        let mut last_term = f64::INFINITY;
         let mut m = k;
         loop {
             self.ensure_len(m + 2)?;
@@ -549,13 +617,19 @@ impl March {
             if self.t[m + 1] <= bottom {
                 self.ensure_len(m + self.q + 1)?;
                 let (lo, hi) = self.stencil(m);
+                let strict = !sum.negligible(last_term, FUZZY);
                 for j in lo..=hi {
-                    self.ensure_rho(j)?;
+                    self.ensure_rho(j, strict)?;
                 }
-                sum.add(self.part_of_interval(m, &self.rho, self.n, bottom, self.t[m]));
+                sum.add(self.bottom_part(k, m, bottom));
                 break;
             }
-            let term = self.interval_rho(m)?;
+            // Only the leading terms need rho refreshed as the frontier moves.
+            let strict = !sum.negligible(last_term, FUZZY);
+            let term = self.interval_rho(m, strict)?;
+            last_term = term;
+            COUNT_T.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            if !term.is_finite() { let (lo, hi) = self.stencil(m); eprintln!("k {k} m {m} len {} term {term} rho {:?} t {:?} growing {}", self.t.len(), &self.rho[lo..=hi], &self.t[lo..=hi], self.growing); }
             sum.add(term);
             if self.t[m] <= -0.5 && sum.negligible(term, CUT) {
                 break;
@@ -574,7 +648,7 @@ impl March {
         }
         let (lo, hi) = self.stencil(last - 1);
         for j in lo..=hi {
-            self.ensure_rho(j)?;
+            self.ensure_rho(j, false)?;
         }
         let p = Interpolant::new(&self.t[lo..=hi]);
         let slope = self.n * p.slope(&self.rho[lo..=hi], self.t[last]);
@@ -586,6 +660,17 @@ impl March {
         // ln[(1 - exp(-slope width)) / slope] + top
         Ok(top - slope.ln() + (-(-slope * width).exp()).ln_1p())
     }
+}
+
+/// The `2q` nodes around interval `m` (of `len` nodes), within the spectral nodes
+/// `0..=start` for an interval among them.
+fn stencil_of(m: usize, start: usize, len: usize, q: usize) -> (usize, usize) {
+    let top = if m < start { start } else { len - 1 };
+    let width = 2 * q;
+    let hi = (m + q).min(top);
+    let lo = hi.saturating_sub(width - 1);
+    let hi = (lo + width - 1).min(top);
+    (lo, hi)
 }
 
 fn finite(value: f64, what: &str, t: f64) -> Result<f64> {

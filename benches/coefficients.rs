@@ -15,9 +15,19 @@ fn peak_rss_mib() -> Option<f64> {
 }
 
 fn main() {
-    let orders: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
-    let orders = if orders.is_empty() { vec![8, 20, 50, 86] } else { orders };
-    println!("{:>4} {:>6} {:>12} {:>12} {:>14}", "K", "runs", "median", "min", "peak RSS");
+    let orders: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let orders = if orders.is_empty() {
+        vec![8, 20, 50, 86]
+    } else {
+        orders
+    };
+    println!(
+        "{:>4} {:>6} {:>12} {:>12} {:>14}",
+        "K", "runs", "median", "min", "peak RSS"
+    );
     for k in orders {
         let runs = match k {
             0..=10 => 51,
@@ -34,7 +44,13 @@ fn main() {
             })
             .collect();
         times.sort_by(f64::total_cmp);
-        let fmt = |s: f64| if s < 1.0 { format!("{:.2} ms", s * 1e3) } else { format!("{s:.2} s") };
+        let fmt = |s: f64| {
+            if s < 1.0 {
+                format!("{:.2} ms", s * 1e3)
+            } else {
+                format!("{s:.2} s")
+            }
+        };
         println!(
             "{k:>4} {runs:>6} {:>12} {:>12} {:>11.1} MiB",
             fmt(times[runs / 2]),

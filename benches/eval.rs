@@ -11,7 +11,9 @@ fn main() {
     let c = compute(Parameterization::Paper, 4, |_, _| {}).expect("coefficients");
     let f = Formula::new(&c, 4, 1.5).expect("formula");
     let points = 1_000_000;
-    let ts: Vec<f64> = (0..points).map(|i| -10.0 + 20.0 * i as f64 / points as f64).collect();
+    let ts: Vec<f64> = (0..points)
+        .map(|i| -10.0 + 20.0 * i as f64 / points as f64)
+        .collect();
     let mut times = Vec::new();
     let mut checksum = 0.0;
     for _ in 0..21 {

@@ -59,7 +59,11 @@ pub fn check_order(order: usize, force: bool) -> Result<()> {
 ///
 /// After each order the solution is substituted back (all intermediates of that order are
 /// recomputed from `W`) and the residual at that order must be exactly zero.
-pub fn compute(param: Parameterization, order: usize, mut progress: impl FnMut(usize, usize)) -> Result<Coefficients> {
+pub fn compute(
+    param: Parameterization,
+    order: usize,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Coefficients> {
     let guess_len = 2 * order + 12;
     let n = param.n_coefficients(guess_len);
     let w0 = leading_exponent(&n)?;
@@ -73,10 +77,17 @@ pub fn compute(param: Parameterization, order: usize, mut progress: impl FnMut(u
         let stage = k + derived.lag / 2;
         ex.advance_to(stage)?;
         let rhs = -&ex.residual(stage);
-        let vk = derived.operator.solve_even(&rhs).map_err(|e| Error::Expansion(format!("V{}: {e}", 2 * k)))?;
+        let vk = derived
+            .operator
+            .solve_even(&rhs)
+            .map_err(|e| Error::Expansion(format!("V{}: {e}", 2 * k)))?;
         ex.substitute(k, vk.clone())?;
         if !ex.residual(stage).is_zero() {
-            return Err(Error::Expansion(format!("residual at e^{} is not zero after solving V{}", 2 * stage, 2 * k)));
+            return Err(Error::Expansion(format!(
+                "residual at e^{} is not zero after solving V{}",
+                2 * stage,
+                2 * k
+            )));
         }
         v.push(vk);
         progress(k, order);

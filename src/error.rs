@@ -19,7 +19,10 @@ pub enum Error {
     #[error("numerics: {0}")]
     Numeric(String),
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

@@ -55,7 +55,9 @@ impl Expansion {
             return Err(Error::Algebra("n(e) must be 1 + (even powers of e)".into()));
         }
         if w0.degree() != Some(2) || !w0.coeff(1).is_zero() {
-            return Err(Error::Algebra("the leading exponent must be c0 + c2 tau^2 with c2 != 0".into()));
+            return Err(Error::Algebra(
+                "the leading exponent must be c0 + c2 tau^2 with c2 != 0".into(),
+            ));
         }
         Ok(Expansion {
             n,
@@ -83,7 +85,10 @@ impl Expansion {
 
     /// Sets `W_m` (`m` even and positive) and forgets every stage that depends on it.
     pub fn set_w(&mut self, m: usize, p: Poly) {
-        assert!(m.is_multiple_of(2) && m > 0, "W has even orders only, W_0 is fixed");
+        assert!(
+            m.is_multiple_of(2) && m > 0,
+            "W has even orders only, W_0 is fixed"
+        );
         if self.w.len() <= m {
             self.w.resize(m + 1, Poly::zero());
         }
@@ -111,20 +116,29 @@ impl Expansion {
     pub fn substitute(&mut self, k: usize, v: Poly) -> Result<()> {
         let s = 2 * k;
         if k == 0 || self.stages != k + 2 || !self.w[s].is_zero() {
-            return Err(Error::Algebra(format!("substitute V{s} needs stages 0..={} computed with V{s} = 0", k + 1)));
+            return Err(Error::Algebra(format!(
+                "substitute V{s} needs stages 0..={} computed with V{s} = 0",
+                k + 1
+            )));
         }
         let inv = |d: i64| Rat::new(Int::one(), Int::from(d));
         let one = Rat::one();
         // d delta_(s+j) = v^(j) / (j! 2^j)
-        let dd: Vec<Poly> = (1..=3).map(|j| v.divided_derivative(j).scale(&inv(1 << j))).collect();
+        let dd: Vec<Poly> = (1..=3)
+            .map(|j| v.divided_derivative(j).scale(&inv(1 << j)))
+            .collect();
         let dx = [
             dd[0].clone(),
             Poly::sum([&dd[1], &(&dd[0] * &self.x[1])]),
             Poly::sum([&dd[2], &(&dd[1] * &self.x[1]), &(&dd[0] * &self.x[2])]),
         ];
         let two = Rat::from_integer(Int::from(2));
-        let rhs = Poly::derivative_combination([(&two, 0, &dx[2]), (&-&one, 0, &(&v.derivative() * &self.a[2]))]);
-        let da = solve_first_order(&self.w[0], &rhs).map_err(|e| Error::Expansion(format!("compression update: {e}")))?;
+        let rhs = Poly::derivative_combination([
+            (&two, 0, &dx[2]),
+            (&-&one, 0, &(&v.derivative() * &self.a[2])),
+        ]);
+        let da = solve_first_order(&self.w[0], &rhs)
+            .map_err(|e| Error::Expansion(format!("compression update: {e}")))?;
         // d psi_(s+2) = dL_(s+2) + n_2 v, and dL_(s+2) = dA_(s+2) because A_0 = 1.
         let dpsi2 = Poly::derivative_combination([(&one, 0, &da), (&self.n[2], 0, &v)]);
         let dz = [
@@ -168,12 +182,23 @@ impl Expansion {
         let half = Rat::new(Int::one(), Int::from(2));
         let (lo, hi) = (2 * p, 2 * p + 1);
         if self.n.len() <= hi {
-            return Err(Error::Algebra(format!("n(e) known only to order {}", self.n.len())));
+            return Err(Error::Algebra(format!(
+                "n(e) known only to order {}",
+                self.n.len()
+            )));
         }
         if self.w.len() <= hi {
             self.w.resize(hi + 1, Poly::zero());
         }
-        for v in [&mut self.delta, &mut self.x, &mut self.a, &mut self.l, &mut self.psi, &mut self.z, &mut self.y] {
+        for v in [
+            &mut self.delta,
+            &mut self.x,
+            &mut self.a,
+            &mut self.l,
+            &mut self.psi,
+            &mut self.z,
+            &mut self.y,
+        ] {
             v.truncate(lo);
         }
         for m in [lo, hi] {
@@ -184,14 +209,18 @@ impl Expansion {
 
         // (D + W_0') A_2p = 2 X_(2p+1) - sum_{i>=1} W_2i' A_(2p-2i)
         let w_prime: Vec<Poly> = (1..=p).map(|i| self.w[2 * i].derivative()).collect();
-        let coupling = Poly::convolution((1..=p).map(|i| (-1, &w_prime[i - 1], &self.a[lo - 2 * i])));
+        let coupling =
+            Poly::convolution((1..=p).map(|i| (-1, &w_prime[i - 1], &self.a[lo - 2 * i])));
         let two = Rat::from_integer(Int::from(2));
-        let rhs = Poly::derivative_combination([(&two, 0, &self.x[hi]), (&Rat::one(), 0, &coupling)]);
+        let rhs =
+            Poly::derivative_combination([(&two, 0, &self.x[hi]), (&Rat::one(), 0, &coupling)]);
         let a = solve_first_order(&self.w[0], &rhs)
             .map_err(|e| Error::Expansion(format!("compression at order e^{lo}: {e}")))?;
         self.a.extend([a, Poly::zero()]);
         if self.a[0] != Poly::one() {
-            return Err(Error::Expansion("the compression does not start at exp(W)".into()));
+            return Err(Error::Expansion(
+                "the compression does not start at exp(W)".into(),
+            ));
         }
         let l = log_step(&self.a, &self.l, lo);
         self.l.extend([l, Poly::zero()]);
@@ -206,7 +235,11 @@ impl Expansion {
         for m in [lo, hi] {
             let shift = shift_increment_step(&self.psi, &half, m);
             let one = Rat::one();
-            let zm = Poly::derivative_combination([(&one, 0, &self.psi[m]), (&minus_one, 0, &self.w[m]), (&one, 0, &shift)]);
+            let zm = Poly::derivative_combination([
+                (&one, 0, &self.psi[m]),
+                (&minus_one, 0, &self.w[m]),
+                (&one, 0, &shift),
+            ]);
             self.z.push(zm);
             let ym = exp_step(&self.z, &self.y, m);
             self.y.push(ym);
@@ -224,7 +257,9 @@ impl Expansion {
 fn solve_first_order(w0: &Poly, rhs: &Poly) -> std::result::Result<Poly, String> {
     let b = w0.coeff(2) * Rat::from_integer(Int::from(2));
     let (bn, bd) = (b.numer(), b.denom());
-    let Some(top) = rhs.degree() else { return Ok(Poly::zero()) };
+    let Some(top) = rhs.degree() else {
+        return Ok(Poly::zero());
+    };
     if top == 0 {
         return Err("no polynomial solution (constant right-hand side)".into());
     }
@@ -255,7 +290,10 @@ mod tests {
 
     fn streams(e: &Expansion) -> Vec<Vec<Poly>> {
         let upto = 2 * e.stages;
-        [&e.delta, &e.x, &e.a, &e.l, &e.psi, &e.z, &e.y].iter().map(|v| v[..upto].to_vec()).collect()
+        [&e.delta, &e.x, &e.a, &e.l, &e.psi, &e.z, &e.y]
+            .iter()
+            .map(|v| v[..upto].to_vec())
+            .collect()
     }
 
     #[test]

@@ -32,7 +32,10 @@ pub fn leading_exponent(n: &[Rat]) -> Result<Poly> {
     let width = values.iter().flatten().map(Poly::len).max().unwrap_or(0);
     let equations: Vec<Bivariate> = (0..width)
         .map(|k| {
-            let grid: Vec<Vec<Rat>> = values.iter().map(|row| row.iter().map(|p| p.coeff(k)).collect()).collect();
+            let grid: Vec<Vec<Rat>> = values
+                .iter()
+                .map(|row| row.iter().map(|p| p.coeff(k)).collect())
+                .collect();
             interpolate_bivariate(&c0s, &c2s, &grid)
         })
         .collect();
@@ -41,12 +44,17 @@ pub fn leading_exponent(n: &[Rat]) -> Result<Poly> {
     let probe = residual_at(n, &probe0, &probe2)?;
     for (k, eq) in equations.iter().enumerate() {
         if evaluate(eq, &probe0, &probe2) != probe.coeff(k) {
-            return Err(Error::Expansion("the leading-order residual is not of degree <= 3 in (c0, c2)".into()));
+            return Err(Error::Expansion(
+                "the leading-order residual is not of degree <= 3 in (c0, c2)".into(),
+            ));
         }
     }
 
     let solutions = solve_system(&equations)?;
-    let decaying: Vec<&(Rat, Rat)> = solutions.iter().filter(|(_, c2)| c2.is_negative()).collect();
+    let decaying: Vec<&(Rat, Rat)> = solutions
+        .iter()
+        .filter(|(_, c2)| c2.is_negative())
+        .collect();
     let [(c0, c2)] = decaying.as_slice() else {
         return Err(Error::Expansion(format!(
             "expected one decaying Gaussian at leading order, found {} candidates",
@@ -55,16 +63,23 @@ pub fn leading_exponent(n: &[Rat]) -> Result<Poly> {
     };
     let w0 = Poly::from_coeffs(&[c0.clone(), Rat::zero(), c2.clone()]);
     if !residual_at(n, c0, c2)?.is_zero() {
-        return Err(Error::Expansion("the leading-order solution does not satisfy the equation".into()));
+        return Err(Error::Expansion(
+            "the leading-order solution does not satisfy the equation".into(),
+        ));
     }
     Ok(w0)
 }
 
 fn residual_at(n: &[Rat], c0: &Rat, c2: &Rat) -> Result<Poly> {
-    let mut ex = Expansion::new(n.to_vec(), Poly::from_coeffs(&[c0.clone(), Rat::zero(), c2.clone()]))?;
+    let mut ex = Expansion::new(
+        n.to_vec(),
+        Poly::from_coeffs(&[c0.clone(), Rat::zero(), c2.clone()]),
+    )?;
     ex.advance_to(1)?;
     if !ex.residual(0).is_zero() {
-        return Err(Error::Expansion("the equation fails at e^0, where it is an identity".into()));
+        return Err(Error::Expansion(
+            "the equation fails at e^0, where it is an identity".into(),
+        ));
     }
     Ok(ex.residual(1))
 }
@@ -106,9 +121,13 @@ fn evaluate(eq: &Bivariate, c0: &Rat, c2: &Rat) -> Rat {
 /// All rational `(c0, c2)` with `c2 != 0` where every equation vanishes, provided some
 /// non-trivial equation involves `c2` alone.
 fn solve_system(equations: &[Bivariate]) -> Result<Vec<(Rat, Rat)>> {
-    let in_c2_only = equations.iter().find(|eq| eq.iter().skip(1).all(Poly::is_zero) && !eq[0].is_zero());
+    let in_c2_only = equations
+        .iter()
+        .find(|eq| eq.iter().skip(1).all(Poly::is_zero) && !eq[0].is_zero());
     let Some(eq) = in_c2_only else {
-        return Err(Error::Expansion("no leading-order equation in c2 alone".into()));
+        return Err(Error::Expansion(
+            "no leading-order equation in c2 alone".into(),
+        ));
     };
     let mut out = Vec::new();
     for c2 in rational_roots(&eq[0])?.into_iter().filter(|c| !c.is_zero()) {
@@ -118,7 +137,9 @@ fn solve_system(equations: &[Bivariate]) -> Result<Vec<(Rat, Rat)>> {
             .filter(|p| !p.is_zero())
             .collect();
         let Some(first) = in_c0.first() else {
-            return Err(Error::Expansion("c0 is not determined at leading order".into()));
+            return Err(Error::Expansion(
+                "c0 is not determined at leading order".into(),
+            ));
         };
         for c0 in rational_roots(first)? {
             if in_c0.iter().all(|p| p.eval(&c0).is_zero()) {
@@ -132,8 +153,15 @@ fn solve_system(equations: &[Bivariate]) -> Result<Vec<(Rat, Rat)>> {
 /// Rational roots of a non-zero polynomial (rational root theorem).
 fn rational_roots(p: &Poly) -> Result<Vec<Rat>> {
     let coeffs = p.numerators();
-    let low = coeffs.iter().position(|c| !c.is_zero()).expect("non-zero polynomial");
-    let mut roots = if low > 0 { vec![Rat::zero()] } else { Vec::new() };
+    let low = coeffs
+        .iter()
+        .position(|c| !c.is_zero())
+        .expect("non-zero polynomial");
+    let mut roots = if low > 0 {
+        vec![Rat::zero()]
+    } else {
+        Vec::new()
+    };
     let c = &coeffs[low..];
     if c.len() == 2 {
         roots.push(Rat::new(-c[0].clone(), c[1].clone()));
@@ -141,9 +169,15 @@ fn rational_roots(p: &Poly) -> Result<Vec<Rat>> {
     }
     let small = |x: &Int| x.abs().to_u64().filter(|&v| v <= 1 << 40);
     let (Some(a0), Some(an)) = (small(&c[0]), small(c.last().expect("non-empty"))) else {
-        return Err(Error::Expansion("leading-order polynomial too large for the rational root search".into()));
+        return Err(Error::Expansion(
+            "leading-order polynomial too large for the rational root search".into(),
+        ));
     };
-    let value = |x: &Rat| c.iter().rev().fold(Rat::zero(), |acc, k| acc * x + Rat::from_integer(k.clone()));
+    let value = |x: &Rat| {
+        c.iter()
+            .rev()
+            .fold(Rat::zero(), |acc, k| acc * x + Rat::from_integer(k.clone()))
+    };
     for num in divisors(a0) {
         for den in divisors(an) {
             if num.gcd(&den) != 1 {
@@ -191,7 +225,14 @@ mod tests {
     #[test]
     fn rational_roots_of_a_product_of_linear_factors() {
         // (3x - 2)(x + 5)(2x + 1) x^2
-        let p = Poly::from_coeffs(&[rat(0, 1), rat(0, 1), rat(-10, 1), rat(-7, 1), rat(29, 1), rat(6, 1)]);
+        let p = Poly::from_coeffs(&[
+            rat(0, 1),
+            rat(0, 1),
+            rat(-10, 1),
+            rat(-7, 1),
+            rat(29, 1),
+            rat(6, 1),
+        ]);
         let mut roots = rational_roots(&p).unwrap();
         roots.sort();
         assert_eq!(roots, vec![rat(-5, 1), rat(-1, 2), rat(0, 1), rat(2, 3)]);

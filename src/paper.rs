@@ -102,11 +102,14 @@ impl PaperCheck {
 }
 
 fn parse_rat(s: &str) -> Result<Rat> {
-    s.parse::<Rat>().map_err(|_| Error::InvalidInput(format!("paper values: '{s}' is not a rational number")))
+    s.parse::<Rat>()
+        .map_err(|_| Error::InvalidInput(format!("paper values: '{s}' is not a rational number")))
 }
 
 fn parse_poly(c: &[String]) -> Result<Poly> {
-    Ok(Poly::from_coeffs(&c.iter().map(|s| parse_rat(s)).collect::<Result<Vec<_>>>()?))
+    Ok(Poly::from_coeffs(
+        &c.iter().map(|s| parse_rat(s)).collect::<Result<Vec<_>>>()?,
+    ))
 }
 
 fn power_name(k: usize) -> String {
@@ -123,7 +126,12 @@ fn poly_rows(prefix: &str, paper: &Poly, computed: &Poly) -> Vec<Row> {
     (0..len)
         .map(|k| {
             let (p, c) = (paper.coeff(k), computed.coeff(k));
-            Row { item: format!("{prefix}{}", power_name(k)), paper: p.to_string(), computed: c.to_string(), matches: p == c }
+            Row {
+                item: format!("{prefix}{}", power_name(k)),
+                paper: p.to_string(),
+                computed: c.to_string(),
+                matches: p == c,
+            }
         })
         .collect()
 }
@@ -132,10 +140,16 @@ fn poly_rows(prefix: &str, paper: &Poly, computed: &Poly) -> Vec<Row> {
 /// highest order, `V_8`, in the paper's parameterisation).
 pub fn check_paper(printed: &Printed, c: &Coefficients) -> Result<PaperCheck> {
     if c.param.name() != printed.parameterization {
-        return Err(Error::InvalidInput(format!("the paper uses the '{}' parameterisation", printed.parameterization)));
+        return Err(Error::InvalidInput(format!(
+            "the paper uses the '{}' parameterisation",
+            printed.parameterization
+        )));
     }
     if c.order() < printed.max_order() {
-        return Err(Error::InvalidInput(format!("the paper prints up to V{}", 2 * printed.max_order())));
+        return Err(Error::InvalidInput(format!(
+            "the paper prints up to V{}",
+            2 * printed.max_order()
+        )));
     }
     let mut tables = Vec::new();
 
@@ -148,7 +162,9 @@ pub fn check_paper(printed: &Printed, c: &Coefficients) -> Result<PaperCheck> {
         rows: vec![Row {
             item: "n".into(),
             paper: n_paper.to_string(),
-            computed: n_exact.as_ref().map_or_else(|| "not rational".into(), ToString::to_string),
+            computed: n_exact
+                .as_ref()
+                .map_or_else(|| "not rational".into(), ToString::to_string),
             matches: n_exact.as_ref() == Some(&n_paper),
         }],
     });
@@ -161,10 +177,18 @@ pub fn check_paper(printed: &Printed, c: &Coefficients) -> Result<PaperCheck> {
 
     // The operator is defined up to the normalisation of the equation: scale ours so that the
     // highest derivative carries the paper's coefficient, then compare everything else.
-    let paper_op: Vec<Poly> = printed.operator.coefficients.iter().map(|p| parse_poly(p)).collect::<Result<_>>()?;
+    let paper_op: Vec<Poly> = printed
+        .operator
+        .coefficients
+        .iter()
+        .map(|p| parse_poly(p))
+        .collect::<Result<_>>()?;
     let ours = c.operator.coeffs();
     let top = paper_op.len().max(ours.len()) - 1;
-    let lead = |ops: &[Poly]| ops.get(top).and_then(|p| p.degree().map(|d| (d, p.coeff(d))));
+    let lead = |ops: &[Poly]| {
+        ops.get(top)
+            .and_then(|p| p.degree().map(|d| (d, p.coeff(d))))
+    };
     let factor = match (lead(&paper_op), lead(ours)) {
         (Some((dp, cp)), Some((dc, cc))) if dp == dc => cp / cc,
         _ => Rat::zero(),
@@ -172,7 +196,10 @@ pub fn check_paper(printed: &Printed, c: &Coefficients) -> Result<PaperCheck> {
     let mut rows = Vec::new();
     for i in 0..=top {
         let p = paper_op.get(i).cloned().unwrap_or_else(Poly::zero);
-        let o = ours.get(i).map(|q| q.scale(&factor)).unwrap_or_else(Poly::zero);
+        let o = ours
+            .get(i)
+            .map(|q| q.scale(&factor))
+            .unwrap_or_else(Poly::zero);
         rows.extend(poly_rows(&format!("coefficient of V^({i}): "), &p, &o));
     }
     tables.push(Table {
@@ -183,11 +210,20 @@ pub fn check_paper(printed: &Printed, c: &Coefficients) -> Result<PaperCheck> {
     tables.push(Table {
         title: format!("right-hand side for V2 (ours scaled by {factor})"),
         r#where: printed.rhs_v2.r#where.clone(),
-        rows: poly_rows("", &parse_poly(&printed.rhs_v2.coefficients)?, &c.first_rhs.scale(&factor)),
+        rows: poly_rows(
+            "",
+            &parse_poly(&printed.rhs_v2.coefficients)?,
+            &c.first_rhs.scale(&factor),
+        ),
     });
 
     for named in &printed.v {
-        let k = named.name.trim_start_matches('V').parse::<usize>().map_err(|_| Error::InvalidInput(format!("paper values: bad name {}", named.name)))? / 2;
+        let k = named
+            .name
+            .trim_start_matches('V')
+            .parse::<usize>()
+            .map_err(|_| Error::InvalidInput(format!("paper values: bad name {}", named.name)))?
+            / 2;
         tables.push(Table {
             title: named.name.clone(),
             r#where: named.r#where.clone(),
@@ -200,10 +236,32 @@ pub fn check_paper(printed: &Printed, c: &Coefficients) -> Result<PaperCheck> {
         let k = s.name.trim_start_matches('V').parse::<usize>().unwrap_or(0) / 2;
         let p = c.term(k);
         let lead = p.degree().map(|d| p.coeff(d)).unwrap_or_else(Rat::zero);
-        let sign = if lead.is_positive() { "+" } else if lead.is_negative() { "-" } else { "0" };
-        rows.push(Row { item: format!("sign of the leading coefficient of {}", s.name), paper: s.sign.clone(), computed: sign.into(), matches: sign == s.sign });
+        let sign = if lead.is_positive() {
+            "+"
+        } else if lead.is_negative() {
+            "-"
+        } else {
+            "0"
+        };
+        rows.push(Row {
+            item: format!("sign of the leading coefficient of {}", s.name),
+            paper: s.sign.clone(),
+            computed: sign.into(),
+            matches: sign == s.sign,
+        });
     }
-    tables.push(Table { title: "leading signs (where the series may be truncated)".into(), r#where: printed.leading_signs.first().map(|s| s.r#where.clone()).unwrap_or_default(), rows });
+    tables.push(Table {
+        title: "leading signs (where the series may be truncated)".into(),
+        r#where: printed
+            .leading_signs
+            .first()
+            .map(|s| s.r#where.clone())
+            .unwrap_or_default(),
+        rows,
+    });
 
-    Ok(PaperCheck { source: printed.source.clone(), tables })
+    Ok(PaperCheck {
+        source: printed.source.clone(),
+        tables,
+    })
 }

@@ -22,7 +22,11 @@ pub enum Parameterization {
 }
 
 impl Parameterization {
-    pub const ALL: [Parameterization; 3] = [Parameterization::Paper, Parameterization::Linear, Parameterization::Exp];
+    pub const ALL: [Parameterization; 3] = [
+        Parameterization::Paper,
+        Parameterization::Linear,
+        Parameterization::Exp,
+    ];
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
@@ -94,7 +98,9 @@ impl Parameterization {
     /// The `e^2` at which this parameterisation gives `n` (requires `n > 1`).
     pub fn e_squared_of_n(self, n: f64) -> Result<f64, Error> {
         if !n.is_finite() || n <= 1.0 {
-            return Err(Error::InvalidInput(format!("n must be a finite number greater than 1, got {n}")));
+            return Err(Error::InvalidInput(format!(
+                "n must be a finite number greater than 1, got {n}"
+            )));
         }
         Ok(match self {
             Parameterization::Paper => (n - 1.0) / (n + 1.0),
@@ -118,9 +124,14 @@ impl fmt::Display for Parameterization {
 impl FromStr for Parameterization {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self, Error> {
-        Parameterization::ALL.into_iter().find(|p| p.name() == s).ok_or_else(|| {
-            Error::InvalidInput(format!("unknown parameterisation '{s}' (expected paper, linear or exp)"))
-        })
+        Parameterization::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| {
+                Error::InvalidInput(format!(
+                    "unknown parameterisation '{s}' (expected paper, linear or exp)"
+                ))
+            })
     }
 }
 

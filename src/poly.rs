@@ -39,7 +39,10 @@ impl Poly {
     }
 
     pub fn zero() -> Poly {
-        Poly { num: Vec::new(), den: Den::one() }
+        Poly {
+            num: Vec::new(),
+            den: Den::one(),
+        }
     }
 
     pub fn one() -> Poly {
@@ -61,14 +64,29 @@ impl Poly {
     /// From rational coefficients, constant term first.
     pub fn from_coeffs(coeffs: &[Rat]) -> Poly {
         let den = coeffs.iter().fold(Int::one(), |l, c| lcm(&l, c.denom()));
-        let num = coeffs.iter().map(|c| c.numer() * (&den / c.denom())).collect();
+        let num = coeffs
+            .iter()
+            .map(|c| c.numer() * (&den / c.denom()))
+            .collect();
         Poly::from_parts(num, den)
     }
 
     /// From coefficients given as `(numerator, denominator)` pairs, constant term first.
     pub fn from_fractions(coeffs: &[(Int, Int)]) -> Poly {
-        let den = coeffs.iter().filter(|(n, _)| !n.is_zero()).fold(Int::one(), |l, (_, d)| lcm(&l, d));
-        let num = coeffs.iter().map(|(n, d)| if n.is_zero() { Int::zero() } else { n * (&den / d) }).collect();
+        let den = coeffs
+            .iter()
+            .filter(|(n, _)| !n.is_zero())
+            .fold(Int::one(), |l, (_, d)| lcm(&l, d));
+        let num = coeffs
+            .iter()
+            .map(|(n, d)| {
+                if n.is_zero() {
+                    Int::zero()
+                } else {
+                    n * (&den / d)
+                }
+            })
+            .collect();
         Poly::from_parts(num, den)
     }
 
@@ -143,7 +161,10 @@ impl Poly {
         }
         let mut num = vec![Int::zero(); k];
         num.extend(self.num.iter().cloned());
-        Poly { num, den: self.den.clone() }
+        Poly {
+            num,
+            den: self.den.clone(),
+        }
     }
 
     /// `p'`.
@@ -199,14 +220,28 @@ impl Poly {
     }
 
     /// `sum_k c_k p_k^(j_k) / j_k!` for terms `(c_k, j_k, p_k)`, reduced once at the end.
-    pub fn derivative_combination<'a>(terms: impl IntoIterator<Item = (&'a Rat, usize, &'a Poly)>) -> Poly {
-        let terms: Vec<_> = terms.into_iter().filter(|(c, j, p)| !c.is_zero() && p.len() > *j).collect();
+    pub fn derivative_combination<'a>(
+        terms: impl IntoIterator<Item = (&'a Rat, usize, &'a Poly)>,
+    ) -> Poly {
+        let terms: Vec<_> = terms
+            .into_iter()
+            .filter(|(c, j, p)| !c.is_zero() && p.len() > *j)
+            .collect();
         if let [(c, 0, p)] = terms.as_slice()
             && c.is_one()
         {
             return (*p).clone();
         }
-        let dens: Vec<Den> = terms.iter().map(|(c, _, p)| if c.denom().is_one() { p.den.clone() } else { p.den.mul(&Den::new(c.denom())) }).collect();
+        let dens: Vec<Den> = terms
+            .iter()
+            .map(|(c, _, p)| {
+                if c.denom().is_one() {
+                    p.den.clone()
+                } else {
+                    p.den.mul(&Den::new(c.denom()))
+                }
+            })
+            .collect();
         let den = dens.iter().fold(Den::one(), |l, d| l.lcm(d));
         let len = terms.iter().map(|(_, j, p)| p.len() - j).max().unwrap_or(0);
         let mut num = vec![Int::zero(); len];
@@ -219,7 +254,11 @@ impl Poly {
                     binom = binom * Int::from(i + j) / Int::from(i);
                 }
                 if !x.is_zero() {
-                    *acc += if j == 0 { x * &factor } else { x * &binom * &factor };
+                    *acc += if j == 0 {
+                        x * &factor
+                    } else {
+                        x * &binom * &factor
+                    };
                 }
             }
         }
@@ -230,13 +269,20 @@ impl Poly {
     /// convolution per term over the common denominator `lcm(den a_k) lcm(den b_k)`, reduced
     /// once at the end.
     pub fn convolution<'a>(terms: impl IntoIterator<Item = (i64, &'a Poly, &'a Poly)>) -> Poly {
-        let terms: Vec<_> = terms.into_iter().filter(|(w, a, b)| *w != 0 && !a.is_zero() && !b.is_zero()).collect();
+        let terms: Vec<_> = terms
+            .into_iter()
+            .filter(|(w, a, b)| *w != 0 && !a.is_zero() && !b.is_zero())
+            .collect();
         if terms.is_empty() {
             return Poly::zero();
         }
         let la = terms.iter().fold(Den::one(), |l, (_, a, _)| l.lcm(&a.den));
         let lb = terms.iter().fold(Den::one(), |l, (_, _, b)| l.lcm(&b.den));
-        let len = terms.iter().map(|(_, a, b)| a.len() + b.len() - 1).max().unwrap_or(0);
+        let len = terms
+            .iter()
+            .map(|(_, a, b)| a.len() + b.len() - 1)
+            .max()
+            .unwrap_or(0);
         let partial = |part: &[(i64, &Poly, &Poly)]| -> Vec<Int> {
             let mut num = vec![Int::zero(); len];
             for (w, a, b) in part {
@@ -255,12 +301,20 @@ impl Poly {
         let threads = worker_threads().min(terms.len());
         let num = if threads > 1 && work >= PARALLEL_WORK {
             // Interleave the terms so each thread gets a similar mix of sizes.
-            let parts: Vec<Vec<(i64, &Poly, &Poly)>> =
-                (0..threads).map(|t| terms.iter().skip(t).step_by(threads).copied().collect()).collect();
+            let parts: Vec<Vec<(i64, &Poly, &Poly)>> = (0..threads)
+                .map(|t| terms.iter().skip(t).step_by(threads).copied().collect())
+                .collect();
             let sums: Vec<Vec<Int>> = std::thread::scope(|scope| {
-                let handles: Vec<_> = parts[1..].iter().map(|p| scope.spawn(|| partial(p))).collect();
+                let handles: Vec<_> = parts[1..]
+                    .iter()
+                    .map(|p| scope.spawn(|| partial(p)))
+                    .collect();
                 let mut out = vec![partial(&parts[0])];
-                out.extend(handles.into_iter().map(|h| h.join().expect("convolution worker")));
+                out.extend(
+                    handles
+                        .into_iter()
+                        .map(|h| h.join().expect("convolution worker")),
+                );
                 out
             });
             let mut it = sums.into_iter();
@@ -328,7 +382,10 @@ impl Sub for &Poly {
 impl Neg for &Poly {
     type Output = Poly;
     fn neg(self) -> Poly {
-        Poly { num: self.num.iter().map(|c| -c).collect(), den: self.den.clone() }
+        Poly {
+            num: self.num.iter().map(|c| -c).collect(),
+            den: self.den.clone(),
+        }
     }
 }
 
@@ -353,7 +410,10 @@ mod tests {
 
     #[test]
     fn normalised_on_construction() {
-        let a = Poly::from_parts(vec![Int::from(6), Int::from(-4), Int::zero()], Int::from(-8));
+        let a = Poly::from_parts(
+            vec![Int::from(6), Int::from(-4), Int::zero()],
+            Int::from(-8),
+        );
         assert_eq!(a.numerators(), &[Int::from(-3), Int::from(2)]);
         assert_eq!(a.denominator(), &Int::from(4));
         assert_eq!(a, p(&[(-3, 4), (1, 2)]));
@@ -364,9 +424,15 @@ mod tests {
         let a = p(&[(1, 2), (0, 1), (-6, 1)]);
         let b = p(&[(-1, 20), (1, 3), (12, 5), (0, 1), (-12, 5)]);
         assert_eq!(&(&a + &b) - &b, a);
-        assert_eq!((&a * &b).eval(&rat(3, 7)), a.eval(&rat(3, 7)) * b.eval(&rat(3, 7)));
+        assert_eq!(
+            (&a * &b).eval(&rat(3, 7)),
+            a.eval(&rat(3, 7)) * b.eval(&rat(3, 7))
+        );
         // (ab)' = a'b + ab'
-        assert_eq!((&a * &b).derivative(), &(&a.derivative() * &b) + &(&a * &b.derivative()));
+        assert_eq!(
+            (&a * &b).derivative(),
+            &(&a.derivative() * &b) + &(&a * &b.derivative())
+        );
         assert!((&a - &a).is_zero());
     }
 
@@ -375,7 +441,12 @@ mod tests {
         let a = p(&[(3, 1), (-1, 2), (5, 7), (2, 1), (-1, 9)]);
         let h = rat(-2, 3);
         let by_terms = Poly::sum(
-            &(0..5).map(|j| a.divided_derivative(j).scale(&num_traits::pow(h.clone(), j))).collect::<Vec<_>>(),
+            &(0..5)
+                .map(|j| {
+                    a.divided_derivative(j)
+                        .scale(&num_traits::pow(h.clone(), j))
+                })
+                .collect::<Vec<_>>(),
         );
         assert_eq!(a.shift(&h), by_terms);
         assert_eq!(a.shift(&h).eval(&rat(1, 5)), a.eval(&(rat(1, 5) + h)));

@@ -50,12 +50,22 @@ impl Series {
 
     pub fn add(&self, other: &Series) -> Series {
         let order = self.order.min(other.order);
-        Series::new((0..order).map(|i| &self.coeffs[i] + &other.coeffs[i]).collect(), order)
+        Series::new(
+            (0..order)
+                .map(|i| &self.coeffs[i] + &other.coeffs[i])
+                .collect(),
+            order,
+        )
     }
 
     pub fn sub(&self, other: &Series) -> Series {
         let order = self.order.min(other.order);
-        Series::new((0..order).map(|i| &self.coeffs[i] - &other.coeffs[i]).collect(), order)
+        Series::new(
+            (0..order)
+                .map(|i| &self.coeffs[i] - &other.coeffs[i])
+                .collect(),
+            order,
+        )
     }
 
     pub fn mul(&self, other: &Series) -> Series {
@@ -72,7 +82,10 @@ impl Series {
 
     /// `d/dtau`, coefficient by coefficient.
     pub fn derivative(&self) -> Series {
-        Series::new(self.coeffs.iter().map(Poly::derivative).collect(), self.order)
+        Series::new(
+            self.coeffs.iter().map(Poly::derivative).collect(),
+            self.order,
+        )
     }
 
     /// `f(tau + h e)`, the Taylor shift by `h e`: exact, since each coefficient is a polynomial.
@@ -85,14 +98,20 @@ impl Series {
 
     /// `f(-e)`.
     pub fn negate_e(&self) -> Series {
-        let coeffs = self.coeffs.iter().enumerate().map(|(i, p)| if i % 2 == 1 { -p } else { p.clone() });
+        let coeffs = self
+            .coeffs
+            .iter()
+            .enumerate()
+            .map(|(i, p)| if i % 2 == 1 { -p } else { p.clone() });
         Series::new(coeffs.collect(), self.order)
     }
 
     /// `exp(f)`, for `f` with a zero constant term.
     pub fn exp(&self) -> Result<Series> {
         if self.order > 0 && !self.coeffs[0].is_zero() {
-            return Err(Error::Algebra("exp of a series with a non-zero constant term".into()));
+            return Err(Error::Algebra(
+                "exp of a series with a non-zero constant term".into(),
+            ));
         }
         let mut out = Vec::with_capacity(self.order);
         for m in 0..self.order {
@@ -105,7 +124,9 @@ impl Series {
     /// `log(f)`, for `f` with constant term 1.
     pub fn log(&self) -> Result<Series> {
         if self.order > 0 && self.coeffs[0] != Poly::one() {
-            return Err(Error::Algebra("log of a series whose constant term is not 1".into()));
+            return Err(Error::Algebra(
+                "log of a series whose constant term is not 1".into(),
+            ));
         }
         let mut out = Vec::with_capacity(self.order);
         for m in 0..self.order {
@@ -144,10 +165,12 @@ pub fn log_step(a: &[Poly], l: &[Poly], m: usize) -> Poly {
 
 /// Coefficient `m` of `f(tau + h e) - f(tau)`: `sum_{j=1}^m h^j f_{m-j}^(j) / j!`.
 pub fn shift_increment_step(f: &[Poly], h: &Rat, m: usize) -> Poly {
-    let powers: Vec<Rat> = (1..=m).scan(Rat::one(), |acc, _| {
-        *acc *= h;
-        Some(acc.clone())
-    }).collect();
+    let powers: Vec<Rat> = (1..=m)
+        .scan(Rat::one(), |acc, _| {
+            *acc *= h;
+            Some(acc.clone())
+        })
+        .collect();
     Poly::derivative_combination((1..=m).map(|j| (&powers[j - 1], j, &f[m - j])))
 }
 
@@ -162,7 +185,15 @@ mod tests {
 
     #[test]
     fn exp_and_log_are_inverse() {
-        let f = Series::new(vec![Poly::zero(), poly(&[(0, 1), (1, 2)]), poly(&[(1, 3), (0, 1), (-2, 1)]), poly(&[(5, 7)])], 6);
+        let f = Series::new(
+            vec![
+                Poly::zero(),
+                poly(&[(0, 1), (1, 2)]),
+                poly(&[(1, 3), (0, 1), (-2, 1)]),
+                poly(&[(5, 7)]),
+            ],
+            6,
+        );
         let back = f.exp().unwrap().log().unwrap();
         assert_eq!(back, f);
     }
@@ -177,7 +208,14 @@ mod tests {
 
     #[test]
     fn pow_matches_repeated_product() {
-        let f = Series::new(vec![Poly::one(), poly(&[(1, 1), (1, 1)]), poly(&[(0, 1), (0, 1), (3, 2)])], 7);
+        let f = Series::new(
+            vec![
+                Poly::one(),
+                poly(&[(1, 1), (1, 1)]),
+                poly(&[(0, 1), (0, 1), (3, 2)]),
+            ],
+            7,
+        );
         let cube = f.pow(&Series::from_constants(&[rat(3, 1)], 7)).unwrap();
         assert_eq!(cube, f.mul(&f).mul(&f));
     }
@@ -189,7 +227,9 @@ mod tests {
         let s = Series::new(vec![p.clone()], 6).shift(&rat(1, 2));
         let at = rat(3, 4);
         let e = rat(1, 3);
-        let total: Rat = (0..6).map(|i| s.coeff(i).eval(&at) * num_traits::pow(e.clone(), i)).sum();
+        let total: Rat = (0..6)
+            .map(|i| s.coeff(i).eval(&at) * num_traits::pow(e.clone(), i))
+            .sum();
         assert_eq!(total, p.eval(&(at + e * rat(1, 2))));
     }
 }

@@ -71,21 +71,33 @@ impl LinearOperator {
     /// remaining right-hand side is kept as integers over one denominator that picks up the
     /// integer pivot of each step.
     pub fn solve_even(&self, rhs: &Poly) -> Result<Poly> {
-        let Some(top) = rhs.degree() else { return Ok(Poly::zero()) };
-        let (shift, leading) = self.degree_shift().ok_or_else(|| Error::Expansion("zero operator".into()))?;
+        let Some(top) = rhs.degree() else {
+            return Ok(Poly::zero());
+        };
+        let (shift, leading) = self
+            .degree_shift()
+            .ok_or_else(|| Error::Expansion("zero operator".into()))?;
         let top_v = top as i64 - shift;
         if top_v < 0 || top_v % 2 != 0 {
             return Err(Error::Expansion(format!(
                 "right-hand side of degree {top} has no even polynomial solution (operator raises degree by {shift})"
             )));
         }
-        let scale = self.coeffs.iter().fold(Int::one(), |l, c| lcm(&l, c.denominator()));
+        let scale = self
+            .coeffs
+            .iter()
+            .fold(Int::one(), |l, c| lcm(&l, c.denominator()));
         let int_coeffs: Vec<Vec<(usize, Int)>> = self
             .coeffs
             .iter()
             .map(|c| {
                 let factor = &scale / c.denominator();
-                c.numerators().iter().enumerate().filter(|(_, x)| !x.is_zero()).map(|(k, x)| (k, x * &factor)).collect()
+                c.numerators()
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, x)| !x.is_zero())
+                    .map(|(k, x)| (k, x * &factor))
+                    .collect()
             })
             .collect();
         let falling = |m: usize, i: usize| factorial(m) / factorial(m - i);
@@ -103,7 +115,9 @@ impl LinearOperator {
         for m in (0..=top_v as usize).rev().step_by(2) {
             let lam = pivot(m);
             if lam.is_zero() {
-                return Err(Error::Expansion(format!("the operator annihilates the leading term of tau^{m}")));
+                return Err(Error::Expansion(format!(
+                    "the operator annihilates the leading term of tau^{m}"
+                )));
             }
             let target = (m as i64 + shift) as usize;
             let lead = std::mem::take(&mut rho[target]);
@@ -127,7 +141,9 @@ impl LinearOperator {
             den *= &lam;
         }
         if let Some(k) = rho.iter().position(|x| !x.is_zero()) {
-            return Err(Error::Expansion(format!("no even polynomial solution: tau^{k} term left over")));
+            return Err(Error::Expansion(format!(
+                "no even polynomial solution: tau^{k} term left over"
+            )));
         }
         Ok(Poly::from_fractions(&v))
     }
@@ -155,16 +171,23 @@ pub fn derive(n: &[Rat], w0: &Poly) -> Result<Derived> {
             break;
         }
         if !base.is_zero() {
-            return Err(Error::Expansion(format!("W0 leaves a residual at e^{}", 2 * q)));
+            return Err(Error::Expansion(format!(
+                "W0 leaves a residual at e^{}",
+                2 * q
+            )));
         }
     }
-    let (q, base) = found.ok_or_else(|| Error::Expansion("V2 never enters the expansion".into()))?;
+    let (q, base) =
+        found.ok_or_else(|| Error::Expansion("V2 never enters the expansion".into()))?;
     let lag = 2 * q - 2;
 
     let image = |p: &Poly| -> Result<Poly> { Ok(&residual_with(n, w0, Some(p), q)? - &base) };
     let two = Rat::from_integer(Int::from(2));
     if image(&probe.scale(&two))? != image(&probe)?.scale(&two) {
-        return Err(Error::Expansion(format!("V2 does not enter linearly at e^{}", 2 * q)));
+        return Err(Error::Expansion(format!(
+            "V2 does not enter linearly at e^{}",
+            2 * q
+        )));
     }
 
     // L[tau^j] = sum_i a_i j!/(j-i)! tau^(j-i)  =>  a_j = (L[tau^j] - sum_{i<j} ...) / j!
@@ -181,10 +204,16 @@ pub fn derive(n: &[Rat], w0: &Poly) -> Result<Derived> {
         coeffs.pop();
     }
     if coeffs.len() + 3 > PROBE_DEGREE + 1 {
-        return Err(Error::Expansion("the linearised equation is not a low-order differential operator".into()));
+        return Err(Error::Expansion(
+            "the linearised equation is not a low-order differential operator".into(),
+        ));
     }
     let operator = LinearOperator::new(coeffs);
-    Ok(Derived { operator, lag, first_rhs: base })
+    Ok(Derived {
+        operator,
+        lag,
+        first_rhs: base,
+    })
 }
 
 /// The residual at `e^(2q)` for the exponent `W_0 + e^2 v2`.

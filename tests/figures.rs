@@ -13,7 +13,7 @@ use solitary::numeric::eval::Formula;
 use solitary::numeric::nesterenko::Nesterenko;
 use solitary::numeric::tail::tail;
 use solitary::numeric::validate::validate;
-use solitary::numeric::wave::solve;
+use solitary::numeric::wave::{Depth, EdgeOptions, solve};
 use solitary::param::Parameterization;
 use solitary::plot::{CsvSeries, read_csv};
 
@@ -294,8 +294,24 @@ fn check_chain_figures(read: &dyn Fn(usize) -> Vec<CsvSeries>) {
         assert_eq!(p.0, s);
         close(p.1, y, 1e-12, "Fig. 5 simulated tail");
     }
+    // The exact wave's markers are its own samples, thinned to about one per 0.2 in t, and
+    // reach down to 1e-300.
     let wave = &labelled(&fig5, "exact travelling wave").points;
-    assert_eq!(wave.len(), t.wave.t.len());
+    for p in wave {
+        let i = t
+            .wave
+            .t
+            .iter()
+            .position(|&x| x == p.0)
+            .expect("a sample of the exact tail");
+        close(p.1, t.wave.log_log[i], 1e-12, "Fig. 5 exact tail");
+    }
+    assert!(
+        wave.len() > 40 && wave[0].0 < -10.5,
+        "{} markers from t = {}",
+        wave.len(),
+        wave[0].0
+    );
     let reference = fig5.iter().find(|s| s.label.starts_with("slope")).unwrap();
     let [(t0, y0), (t1, y1)] = reference.points[..] else {
         panic!("the reference line has two points")
@@ -343,13 +359,33 @@ fn check_crest_figures(read: &dyn Fn(usize) -> Vec<CsvSeries>) {
     let top = first.iter().map(|p| p.1).fold(0.0, f64::max);
     assert!((top - 0.5f64.exp()).abs() < 1e-12);
 
-    // Fig. 8: the exact wave down to its floor, then the simulation far below.
+    // Fig. 8: the exact wave, spectral down to its floor and marched in log space beyond,
+    // and the simulation.
     let fig8 = read(8);
     let exact = &labelled(&fig8, "exact (numerical) solution").points;
+    let march = wave
+        .leading_edge(&EdgeOptions {
+            depth: Depth::Time(-figures::FIG8_T - 0.5),
+            ..EdgeOptions::default()
+        })
+        .unwrap();
     for &(t, v) in exact {
-        close(v, wave.velocity_at(t), 1e-15, "Fig. 8 exact wave");
-        assert!(v >= 1e-13 * wave.peak_velocity());
+        if v >= 1e-13 * wave.peak_velocity() {
+            close(v, wave.velocity_at(t), 1e-15, "Fig. 8 exact wave");
+        } else {
+            close(
+                v.ln(),
+                march.ln_velocity_at(-t).unwrap(),
+                1e-12,
+                "Fig. 8 exact edge",
+            );
+        }
     }
+    assert!(
+        exact.last().unwrap().1 < 1e-70,
+        "the exact curve reaches t = {}",
+        figures::FIG8_T
+    );
     let sim = &labelled(&fig8, "simulation, ball 50, leading edge v(−t)").points;
     let s = figures::leading_edge_samples();
     let profile = unit_delay_profile(&ChainConfig::default(), figures::EDGE_BALL, &s).unwrap();

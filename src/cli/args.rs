@@ -7,7 +7,11 @@ use solitary::export::Format;
 use solitary::param::Parameterization;
 
 #[derive(Parser)]
-#[command(name = "solitary", version, about = "Exact asymptotic series, and numerics to hold them against, for the solitary wave in a chain of Hertzian spheres")]
+#[command(
+    name = "solitary",
+    version,
+    about = "Exact asymptotic series, and numerics to hold them against, for the solitary wave in a chain of Hertzian spheres"
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -110,7 +114,12 @@ pub struct EvalArgs {
     #[arg(long, default_value = "paper", value_parser = parse_param)]
     pub param: Parameterization,
     /// Times: A:B:STEP (inclusive) or a comma-separated list.
-    #[arg(long, short = 't', value_name = "A:B:STEP|LIST", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        short = 't',
+        value_name = "A:B:STEP|LIST",
+        allow_hyphen_values = true
+    )]
     pub t: String,
     /// Delay between balls (default 1), by the scaling symmetry of Sec. II.
     #[arg(long, conflicts_with = "peak")]
@@ -225,15 +234,24 @@ pub struct Orders(pub Vec<usize>);
 fn parse_orders(s: &str) -> Result<Orders, String> {
     let bad = || format!("'{s}' is not a range A..B or a list of orders");
     let list: Vec<usize> = if let Some((a, b)) = s.split_once("..") {
-        let (a, b): (usize, usize) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
+        let (a, b): (usize, usize) = (
+            a.trim().parse().map_err(|_| bad())?,
+            b.trim().parse().map_err(|_| bad())?,
+        );
         if b < a {
             return Err(format!("the range {a}..{b} is reversed"));
         }
         (a..=b).collect()
     } else {
-        s.split(',').map(|x| x.trim().parse().map_err(|_| bad())).collect::<Result<_, _>>()?
+        s.split(',')
+            .map(|x| x.trim().parse().map_err(|_| bad()))
+            .collect::<Result<_, _>>()?
     };
-    if list.is_empty() { Err(bad()) } else { Ok(Orders(list)) }
+    if list.is_empty() {
+        Err(bad())
+    } else {
+        Ok(Orders(list))
+    }
 }
 
 #[derive(Args)]

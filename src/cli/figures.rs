@@ -7,7 +7,9 @@ use super::Outcome;
 use super::args::{FiguresArgs, PlotArgs};
 
 fn figures(order: usize) -> Result<Figures> {
-    Figures::with_options(Options { coefficient_order: order })
+    Figures::with_options(Options {
+        coefficient_order: order,
+    })
 }
 
 pub fn all(a: FiguresArgs) -> Result<Outcome> {
@@ -19,7 +21,11 @@ pub fn all(a: FiguresArgs) -> Result<Outcome> {
     for p in &paths {
         println!("{}", p.display());
     }
-    eprintln!("solitary: wrote {} files in {:.1} s", paths.len(), start.elapsed().as_secs_f64());
+    eprintln!(
+        "solitary: wrote {} files in {:.1} s",
+        paths.len(),
+        start.elapsed().as_secs_f64()
+    );
     Ok(Outcome::Success)
 }
 

@@ -34,7 +34,10 @@ pub fn run() -> ExitCode {
                 }
                 _ => {
                     let text = e.to_string();
-                    let line = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("invalid arguments");
+                    let line = text
+                        .lines()
+                        .find(|l| !l.trim().is_empty())
+                        .unwrap_or("invalid arguments");
                     eprintln!("solitary: {}", line.trim_start_matches("error: "));
                     ExitCode::from(2)
                 }

@@ -41,12 +41,21 @@ pub fn eval(a: EvalArgs) -> Result<Outcome> {
         return Err(Error::Numeric(format!("v({t}) overflows: {reason}")));
     }
     let (r, force): (Vec<f64>, Vec<f64>) = if a.compression {
-        times.iter().map(|&t| { let r = f.compression(t); (r, r.powf(a.n)) }).unzip()
+        times
+            .iter()
+            .map(|&t| {
+                let r = f.compression(t);
+                (r, r.powf(a.n))
+            })
+            .unzip()
     } else {
         (Vec::new(), Vec::new())
     };
     if let Some(t) = f.turning_point() {
-        eprintln!("solitary: note: truncated after V{} the exponent turns upward for |t| > {t:.4} (positive leading coefficient)", 2 * a.order);
+        eprintln!(
+            "solitary: note: truncated after V{} the exponent turns upward for |t| > {t:.4} (positive leading coefficient)",
+            2 * a.order
+        );
     }
     let text = if a.format == "json" {
         let mut doc = serde_json::json!({
@@ -60,7 +69,11 @@ pub fn eval(a: EvalArgs) -> Result<Outcome> {
         serde_json::to_string(&doc).expect("finite numbers") + "\n"
     } else {
         let mut s = String::with_capacity(times.len() * 48);
-        s.push_str(if a.compression { "t,v,R,force\n" } else { "t,v\n" });
+        s.push_str(if a.compression {
+            "t,v,R,force\n"
+        } else {
+            "t,v\n"
+        });
         for i in 0..times.len() {
             let _ = if a.compression {
                 writeln!(s, "{:e},{:e},{:e},{:e}", times[i], v[i], r[i], force[i])
@@ -82,7 +95,11 @@ pub fn wave(a: WaveArgs) -> Result<Outcome> {
         _ => w.scaled(1.0)?,
     };
     let profile = scaled.profile();
-    let compression: Vec<f64> = profile.t.iter().map(|&t| scaled.compression_at(t)).collect();
+    let compression: Vec<f64> = profile
+        .t
+        .iter()
+        .map(|&t| scaled.compression_at(t))
+        .collect();
     let force: Vec<f64> = profile.t.iter().map(|&t| scaled.force_at(t)).collect();
     let residual = w.residual();
     let virial = w.virial();
@@ -91,7 +108,11 @@ pub fn wave(a: WaveArgs) -> Result<Outcome> {
         "csv" => {
             let mut s = String::from("t,v,R,force\n");
             for i in 0..profile.t.len() {
-                let _ = writeln!(s, "{:e},{:e},{:e},{:e}", profile.t[i], profile.v[i], compression[i], force[i]);
+                let _ = writeln!(
+                    s,
+                    "{:e},{:e},{:e},{:e}",
+                    profile.t[i], profile.v[i], compression[i], force[i]
+                );
             }
             s
         }
@@ -146,8 +167,16 @@ pub fn wave(a: WaveArgs) -> Result<Outcome> {
 }
 
 pub fn simulate(a: SimulateArgs) -> Result<Outcome> {
-    let config = ChainConfig { balls: a.balls, exponent: a.n, striker_velocity: a.striker, tolerance: a.tol };
-    let observe = Observe { snapshot_times: a.snapshot.into_iter().collect(), ..Observe::default() };
+    let config = ChainConfig {
+        balls: a.balls,
+        exponent: a.n,
+        striker_velocity: a.striker,
+        tolerance: a.tol,
+    };
+    let observe = Observe {
+        snapshot_times: a.snapshot.into_iter().collect(),
+        ..Observe::default()
+    };
     let start = std::time::Instant::now();
     let run = chain::simulate(&config, &observe)?;
     let seconds = start.elapsed().as_secs_f64();
@@ -183,11 +212,30 @@ pub fn simulate(a: SimulateArgs) -> Result<Outcome> {
     } else {
         let v = &run.final_velocities;
         let n = v.len();
-        let mut s = format!("chain of {} balls, n = {}, striker velocity {}, tolerance {:e}\n", a.balls, a.n, a.striker, a.tol);
-        let _ = writeln!(s, "ran to t = {:.6} in {:.2} ms: {} steps, {} rejected, {} events", run.final_time, seconds * 1e3, run.stats.steps, run.stats.rejected, run.stats.events);
-        let _ = writeln!(s, "energy error (E_final - E_0)/E_0 = {:.2e}; largest drift of KE + PE = {:.2e}; momentum error = {:.2e}", run.energy_error, run.max_energy_drift, run.momentum_error);
+        let mut s = format!(
+            "chain of {} balls, n = {}, striker velocity {}, tolerance {:e}\n",
+            a.balls, a.n, a.striker, a.tol
+        );
+        let _ = writeln!(
+            s,
+            "ran to t = {:.6} in {:.2} ms: {} steps, {} rejected, {} events",
+            run.final_time,
+            seconds * 1e3,
+            run.stats.steps,
+            run.stats.rejected,
+            run.stats.events
+        );
+        let _ = writeln!(
+            s,
+            "energy error (E_final - E_0)/E_0 = {:.2e}; largest drift of KE + PE = {:.2e}; momentum error = {:.2e}",
+            run.energy_error, run.max_energy_drift, run.momentum_error
+        );
         if let Some(d) = run.delay {
-            let _ = writeln!(s, "delay between successive peaks (balls {}..{}) = {:.12} (spread {:.1e})", d.first_ball, d.last_ball, d.mean, d.spread);
+            let _ = writeln!(
+                s,
+                "delay between successive peaks (balls {}..{}) = {:.12} (spread {:.1e})",
+                d.first_ball, d.last_ball, d.mean, d.spread
+            );
         }
         let _ = writeln!(s, "final velocities:");
         for (i, x) in v.iter().enumerate() {
@@ -198,13 +246,21 @@ pub fn simulate(a: SimulateArgs) -> Result<Outcome> {
             }
         }
         if let Some(snap) = run.snapshots.first() {
-            let _ = writeln!(s, "snapshot at t = {} (crest at ball {}):", snap.time, snap.crest);
+            let _ = writeln!(
+                s,
+                "snapshot at t = {} (crest at ball {}):",
+                snap.time, snap.crest
+            );
             for (i, x) in snap.velocities.iter().enumerate() {
                 let _ = writeln!(s, "  ball {:>4}  {:+.6e}", i + 1, x);
             }
         }
         if let Some(p) = &profile {
-            let _ = writeln!(s, "ball {} rescaled to unit delay (b = {:.12}, peak at t = {:.6}):", p.ball, p.delay, p.peak_time);
+            let _ = writeln!(
+                s,
+                "ball {} rescaled to unit delay (b = {:.12}, peak at t = {:.6}):",
+                p.ball, p.delay, p.peak_time
+            );
             for (x, y) in p.s.iter().zip(&p.velocity).step_by(10) {
                 let _ = writeln!(s, "  s = {x:+.2}  v = {y:.6e}");
             }
@@ -222,19 +278,32 @@ pub fn validate(a: ValidateArgs) -> Result<Outcome> {
     let chain = (!a.no_simulation).then(|| (ChainConfig::default(), a.ball));
     let table = validate::validate(&c, a.n, &orders, chain)?;
     let sweep = if a.sweep {
-        let ns = a.ns.clone().unwrap_or_else(|| validate::SWEEP_E.iter().map(|&e| a.param.n_of_e(e)).collect());
+        let ns = a.ns.clone().unwrap_or_else(|| {
+            validate::SWEEP_E
+                .iter()
+                .map(|&e| a.param.n_of_e(e))
+                .collect()
+        });
         Some(validate::sweep(&c, &ns, &orders)?)
     } else {
         None
     };
     let passed = sweep.as_ref().is_none_or(|s| s.passed());
     let text = if a.format == "json" {
-        serde_json::to_string_pretty(&serde_json::json!({"validation": table, "sweep": sweep, "passed": passed})).expect("finite") + "\n"
+        serde_json::to_string_pretty(
+            &serde_json::json!({"validation": table, "sweep": sweep, "passed": passed}),
+        )
+        .expect("finite")
+            + "\n"
     } else {
         validate_text(&table, sweep.as_ref())
     };
     emit(&text, None)?;
-    Ok(if passed { Outcome::Success } else { Outcome::CheckFailed })
+    Ok(if passed {
+        Outcome::Success
+    } else {
+        Outcome::CheckFailed
+    })
 }
 
 fn validate_text(v: &validate::Validation, sweep: Option<&validate::Sweep>) -> String {
@@ -243,47 +312,130 @@ fn validate_text(v: &validate::Validation, sweep: Option<&validate::Sweep>) -> S
         v.n, v.e, v.parameterization, v.core_t, v.exact_wave_residual
     );
     let times: Vec<String> = v.report_times.iter().map(|t| format!("t={t}")).collect();
-    let _ = writeln!(s, "\n(a) against the exact travelling wave\n  {:<12} {:>11}  relative error at {}", "approx.", "max |err|", times.join(", "));
+    let _ = writeln!(
+        s,
+        "\n(a) against the exact travelling wave\n  {:<12} {:>11}  relative error at {}",
+        "approx.",
+        "max |err|",
+        times.join(", ")
+    );
     for r in &v.rows {
-        let rel: Vec<String> = r.relative_error_wave.iter().map(|x| format!("{x:+.3e}")).collect();
-        let _ = writeln!(s, "  {:<12} {:>11.3e}  {}", r.label, r.max_error_wave, rel.join("  "));
+        let rel: Vec<String> = r
+            .relative_error_wave
+            .iter()
+            .map(|x| format!("{x:+.3e}"))
+            .collect();
+        let _ = writeln!(
+            s,
+            "  {:<12} {:>11.3e}  {}",
+            r.label,
+            r.max_error_wave,
+            rel.join("  ")
+        );
     }
     if let (Some(ball), Some(diff)) = (v.simulated_ball, v.wave_vs_simulation) {
-        let _ = writeln!(s, "\n(b) against ball {ball} of the simulated chain, rescaled to unit delay\n  {:<12} {:>11}  relative error at {}", "approx.", "max |err|", times.join(", "));
+        let _ = writeln!(
+            s,
+            "\n(b) against ball {ball} of the simulated chain, rescaled to unit delay\n  {:<12} {:>11}  relative error at {}",
+            "approx.",
+            "max |err|",
+            times.join(", ")
+        );
         for r in &v.rows {
-            let rel: Vec<String> = r.relative_error_simulation.iter().flatten().map(|x| format!("{x:+.3e}")).collect();
-            let _ = writeln!(s, "  {:<12} {:>11.3e}  {}", r.label, r.max_error_simulation.unwrap_or(f64::NAN), rel.join("  "));
+            let rel: Vec<String> = r
+                .relative_error_simulation
+                .iter()
+                .flatten()
+                .map(|x| format!("{x:+.3e}"))
+                .collect();
+            let _ = writeln!(
+                s,
+                "  {:<12} {:>11.3e}  {}",
+                r.label,
+                r.max_error_simulation.unwrap_or(f64::NAN),
+                rel.join("  ")
+            );
         }
-        let _ = writeln!(s, "\n(a) vs (b): max |v_simulation - v_exact| over the core = {diff:.2e}");
+        let _ = writeln!(
+            s,
+            "\n(a) vs (b): max |v_simulation - v_exact| over the core = {diff:.2e}"
+        );
     }
     for r in v.rows.iter().filter(|r| r.turns_upward_at.is_some()) {
-        let _ = writeln!(s, "note: {} has a positive leading coefficient: its exponent turns upward for |t| > {:.4}", r.label, r.turns_upward_at.unwrap_or(f64::NAN));
+        let _ = writeln!(
+            s,
+            "note: {} has a positive leading coefficient: its exponent turns upward for |t| > {:.4}",
+            r.label,
+            r.turns_upward_at.unwrap_or(f64::NAN)
+        );
     }
     if let Some(sw) = sweep {
         let ns: Vec<String> = sw.ns.iter().map(|n| format!("{n:.6}")).collect();
-        let _ = writeln!(s, "\nconvergence sweep over n = {} (max error over the core against the exact wave)", ns.join(", "));
+        let _ = writeln!(
+            s,
+            "\nconvergence sweep over n = {} (max error over the core against the exact wave)",
+            ns.join(", ")
+        );
         for r in &sw.rows {
-            let name = if r.order == 0 { "V0".to_string() } else { format!("V0..V{}", 2 * r.order) };
-            let _ = writeln!(s, "  {name:<9} slope {:>7.3}  expected {:>2}  {}", r.fitted_slope, r.expected_slope, if r.passed { "ok" } else { "FAILED" });
+            let name = if r.order == 0 {
+                "V0".to_string()
+            } else {
+                format!("V0..V{}", 2 * r.order)
+            };
+            let _ = writeln!(
+                s,
+                "  {name:<9} slope {:>7.3}  expected {:>2}  {}",
+                r.fitted_slope,
+                r.expected_slope,
+                if r.passed { "ok" } else { "FAILED" }
+            );
         }
-        let _ = writeln!(s, "{}", if sw.passed() { "sweep: every slope is 2K+2 within the tolerance" } else { "sweep: FAILED" });
+        let _ = writeln!(
+            s,
+            "{}",
+            if sw.passed() {
+                "sweep: every slope is 2K+2 within the tolerance"
+            } else {
+                "sweep: FAILED"
+            }
+        );
     }
     s
 }
 
 pub fn tail(a: TailArgs) -> Result<Outcome> {
-    let config = ChainConfig { balls: a.balls, exponent: a.n, ..ChainConfig::default() };
+    let config = ChainConfig {
+        balls: a.balls,
+        exponent: a.n,
+        ..ChainConfig::default()
+    };
     let t = solitary::numeric::tail::tail(a.n, Some((config, a.ball, a.depth)))?;
     let text = if a.format == "json" {
         serde_json::to_string(&t).expect("finite") + "\n"
     } else {
-        let mut s = format!("leading edge, n = {}: ln(-ln(C2 v(t))) with C2 = {}; predicted slope -ln n = {:.5}\n", t.n, t.c2, t.predicted_slope);
+        let mut s = format!(
+            "leading edge, n = {}: ln(-ln(C2 v(t))) with C2 = {}; predicted slope -ln n = {:.5}\n",
+            t.n, t.c2, t.predicted_slope
+        );
         for c in std::iter::once(&t.wave).chain(t.simulation.iter()) {
             let _ = writeln!(
                 s,
                 "  {:<11} slope {:.5} fitted over t in [{:.2}, {:.2}] (smallest v used {:.1e})",
                 c.source, c.fitted_slope, c.fit_range.0, c.fit_range.1, c.smallest_velocity
             );
+        }
+        if !t.simulation_vs_exact.is_empty() {
+            let _ = writeln!(
+                s,
+                "  simulation against the exact edge (how many digits the chain keeps ahead of the wave):"
+            );
+            for c in &t.simulation_vs_exact {
+                let _ = writeln!(
+                    s,
+                    "    v ~ {:.0e} (t = {:.2}): relative difference {:+.1e}",
+                    c.level, c.t, c.relative_difference
+                );
+            }
         }
         s
     };

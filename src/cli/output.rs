@@ -14,7 +14,13 @@ pub fn emit(text: &str, out: Option<&Path>) -> Result<()> {
         }
         None => {
             let mut stdout = std::io::stdout().lock();
-            stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()).map_err(|source| Error::Io { path: "<stdout>".into(), source })
+            stdout
+                .write_all(text.as_bytes())
+                .and_then(|()| stdout.flush())
+                .map_err(|source| Error::Io {
+                    path: "<stdout>".into(),
+                    source,
+                })
         }
     }
 }

@@ -49,13 +49,17 @@ fn small_primes() -> &'static [Prime] {
 
 fn prime_info(p: u32) -> Prime {
     let primes = small_primes();
-    primes[primes.binary_search_by_key(&p, |q| q.p).expect("small prime")]
+    primes[primes
+        .binary_search_by_key(&p, |q| q.p)
+        .expect("small prime")]
 }
 
 /// `x mod m` for a word-sized `m`, by Horner over the 64-bit digits from the top (num-bigint's
 /// own `%` takes its general long-division path here).
 fn rem_word(x: &BigUint, m: u64) -> u64 {
-    x.iter_u64_digits().rev().fold(0u64, |r, d| (((u128::from(r) << 64) | u128::from(d)) % u128::from(m)) as u64)
+    x.iter_u64_digits().rev().fold(0u64, |r, d| {
+        (((u128::from(r) << 64) | u128::from(d)) % u128::from(m)) as u64
+    })
 }
 
 /// The exponent of `p` in `x != 0`, capped at `cap`: one word-sized remainder per `k` powers.
@@ -85,7 +89,11 @@ fn valuation(x: &BigUint, prime: Prime, cap: u32) -> u32 {
 }
 
 fn euclid(a: &BigUint, b: &BigUint) -> BigUint {
-    let (mut x, mut y) = if a >= b { (a.clone(), b.clone()) } else { (b.clone(), a.clone()) };
+    let (mut x, mut y) = if a >= b {
+        (a.clone(), b.clone())
+    } else {
+        (b.clone(), a.clone())
+    };
     while !y.is_zero() {
         if let (Some(p), Some(q)) = (x.to_u64(), y.to_u64()) {
             return BigUint::from(p.gcd(&q));
@@ -139,12 +147,20 @@ impl std::hash::Hash for Den {
 
 impl Den {
     pub fn one() -> Den {
-        Den { primes: Vec::new(), rough: BigUint::one(), value: BigInt::one() }
+        Den {
+            primes: Vec::new(),
+            rough: BigUint::one(),
+            value: BigInt::one(),
+        }
     }
 
     fn from_parts(primes: Vec<(u32, u32)>, rough: BigUint) -> Den {
         let value = BigInt::from(power_product(&primes) * &rough);
-        Den { primes, rough, value }
+        Den {
+            primes,
+            rough,
+            value,
+        }
     }
 
     /// Factors `|x|` (`x != 0`) by trial division.
@@ -156,7 +172,10 @@ impl Den {
             if rest.is_one() {
                 break;
             }
-            if rest.to_u64().is_some_and(|r| r < u64::from(prime.p) * u64::from(prime.p)) {
+            if rest
+                .to_u64()
+                .is_some_and(|r| r < u64::from(prime.p) * u64::from(prime.p))
+            {
                 // What is left is a prime: small, or the rough part.
                 if let Some(r) = rest.to_u32().filter(|&r| r < PRIME_BOUND) {
                     primes.push((r, 1));
@@ -170,7 +189,11 @@ impl Den {
                 rest /= power_product(&[(prime.p, e)]);
             }
         }
-        Den { primes, rough: rest, value: BigInt::from(x.magnitude().clone()) }
+        Den {
+            primes,
+            rough: rest,
+            value: BigInt::from(x.magnitude().clone()),
+        }
     }
 
     pub fn value(&self) -> &BigInt {
@@ -211,7 +234,11 @@ impl Den {
         let primes = self.merge(other, |a, b| a + b);
         let rough = &self.rough * &other.rough;
         let value = &self.value * &other.value;
-        Den { primes, rough, value }
+        Den {
+            primes,
+            rough,
+            value,
+        }
     }
 
     pub fn lcm(&self, other: &Den) -> Den {
@@ -312,7 +339,12 @@ mod tests {
         let smooth = big("2").pow(70) * big("3").pow(41) * big("7").pow(5) * big("173");
         let rough = &p100 * big("2").pow(9);
         let other = big("3").pow(50) * &p100 * big("11") * big("2").pow(3);
-        for (a, b) in [(&smooth, &other), (&rough, &other), (&other, &smooth), (&smooth, &smooth)] {
+        for (a, b) in [
+            (&smooth, &other),
+            (&rough, &other),
+            (&other, &smooth),
+            (&smooth, &smooth),
+        ] {
             let expected = BigInt::from(euclid(a.magnitude(), b.magnitude()));
             assert_eq!(gcd(a, b), expected);
             assert_eq!(gcd(&-a, b), expected);
@@ -326,14 +358,21 @@ mod tests {
         let (da, db) = (Den::new(&a), Den::new(&b));
         assert_eq!(da.mul(&db).value(), &(&a * &b));
         let l = da.lcm(&db);
-        assert_eq!(l.value(), &(&a / BigInt::from(euclid(a.magnitude(), b.magnitude())) * &b));
+        assert_eq!(
+            l.value(),
+            &(&a / BigInt::from(euclid(a.magnitude(), b.magnitude())) * &b)
+        );
         assert_eq!(l.quotient(&da), l.value() / &a);
     }
 
     #[test]
     fn reduce_removes_the_content() {
         let mut d = Den::new(&(big("2").pow(10) * big("3").pow(44) * big("1000003")));
-        let mut nums = [big("0"), big("2").pow(5) * big("3").pow(50) * big("1000003") * big("5"), -big("2").pow(3) * big("3").pow(41) * big("1000003")];
+        let mut nums = [
+            big("0"),
+            big("2").pow(5) * big("3").pow(50) * big("1000003") * big("5"),
+            -big("2").pow(3) * big("3").pow(41) * big("1000003"),
+        ];
         d.reduce(&mut nums);
         assert_eq!(d.value(), &(big("2").pow(7) * big("3").pow(3)));
         assert_eq!(nums[2], -big("1"));

@@ -48,7 +48,11 @@ fn pack(v: &[BigInt], slot: usize) -> BigInt {
     let mut neg = vec![0u32; v.len() * slot];
     for (i, c) in v.iter().enumerate() {
         let (sign, digits) = c.to_u32_digits();
-        let target = if sign == Sign::Minus { &mut neg } else { &mut pos };
+        let target = if sign == Sign::Minus {
+            &mut neg
+        } else {
+            &mut pos
+        };
         target[i * slot..i * slot + digits.len()].copy_from_slice(&digits);
     }
     BigInt::from(BigUint::new(pos)) - BigInt::from(BigUint::new(neg))
@@ -92,7 +96,9 @@ mod tests {
     use super::*;
 
     fn lcg(seed: &mut u64) -> u64 {
-        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         *seed >> 11
     }
 
@@ -103,7 +109,13 @@ mod tests {
                 for _ in 0..words {
                     x = (x << 53) + BigInt::from(lcg(seed));
                 }
-                if lcg(seed).is_multiple_of(3) { -x } else if lcg(seed).is_multiple_of(7) { BigInt::zero() } else { x }
+                if lcg(seed).is_multiple_of(3) {
+                    -x
+                } else if lcg(seed).is_multiple_of(7) {
+                    BigInt::zero()
+                } else {
+                    x
+                }
             })
             .collect()
     }
@@ -111,7 +123,13 @@ mod tests {
     #[test]
     fn kronecker_matches_schoolbook_on_signed_random_inputs() {
         let mut seed = 7;
-        for (la, lb, words) in [(3, 40, 1), (17, 17, 3), (60, 9, 6), (100, 120, 2), (33, 1, 4)] {
+        for (la, lb, words) in [
+            (3, 40, 1),
+            (17, 17, 3),
+            (60, 9, 6),
+            (100, 120, 2),
+            (33, 1, 4),
+        ] {
             let a = random_vec(&mut seed, la, words);
             let b = random_vec(&mut seed, lb, words);
             assert_eq!(kronecker(&a, &b), schoolbook(&a, &b), "{la}x{lb}x{words}");
@@ -123,7 +141,15 @@ mod tests {
         // All coefficients at the largest magnitude of their width, same and opposite signs.
         let big: BigInt = (BigInt::from(1u8) << 200) - 1;
         let a = vec![big.clone(); 50];
-        let b: Vec<BigInt> = (0..50).map(|i| if i % 2 == 0 { big.clone() } else { -big.clone() }).collect();
+        let b: Vec<BigInt> = (0..50)
+            .map(|i| {
+                if i % 2 == 0 {
+                    big.clone()
+                } else {
+                    -big.clone()
+                }
+            })
+            .collect();
         assert_eq!(kronecker(&a, &a), schoolbook(&a, &a));
         assert_eq!(kronecker(&a, &b), schoolbook(&a, &b));
     }

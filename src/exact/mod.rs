@@ -28,7 +28,11 @@ pub fn rat(p: i64, q: i64) -> Rat {
 pub fn ratio(num: Int, den: Int) -> Rat {
     assert!(!den.is_zero(), "zero denominator");
     let g = gcd(&num, &den);
-    let (mut n, mut d) = if g.is_one() { (num, den) } else { (num / &g, den / &g) };
+    let (mut n, mut d) = if g.is_one() {
+        (num, den)
+    } else {
+        (num / &g, den / &g)
+    };
     if d.is_negative() {
         n = -n;
         d = -d;

@@ -41,7 +41,15 @@ impl JsonCoefficients {
             parameterization: c.param.name().to_string(),
             n_of_e: c.param.formula().to_string(),
             w0: strings(&c.w0),
-            v: c.v.iter().enumerate().map(|(i, p)| JsonTerm { k: i + 1, name: format!("V{}", 2 * i + 2), coefficients: strings(p) }).collect(),
+            v: c.v
+                .iter()
+                .enumerate()
+                .map(|(i, p)| JsonTerm {
+                    k: i + 1,
+                    name: format!("V{}", 2 * i + 2),
+                    coefficients: strings(p),
+                })
+                .collect(),
         }
     }
 }

@@ -30,7 +30,14 @@ pub enum Format {
 }
 
 impl Format {
-    pub const ALL: [Format; 6] = [Format::Text, Format::Latex, Format::Json, Format::Sympy, Format::Mathematica, Format::Symbolica];
+    pub const ALL: [Format; 6] = [
+        Format::Text,
+        Format::Latex,
+        Format::Json,
+        Format::Sympy,
+        Format::Mathematica,
+        Format::Symbolica,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -63,7 +70,11 @@ impl FromStr for Format {
 
 /// The name of term `k`: `W0` for `k = 0`, `V2k` otherwise.
 pub fn term_name(k: usize) -> String {
-    if k == 0 { "W0".to_string() } else { format!("V{}", 2 * k) }
+    if k == 0 {
+        "W0".to_string()
+    } else {
+        format!("V{}", 2 * k)
+    }
 }
 
 /// The whole result in the given format, ending with a newline.
@@ -87,33 +98,61 @@ pub fn document(c: &Coefficients, format: Format) -> String {
             }
         }
         Format::Sympy => {
-            out += &format!("# v(t) = exp(W(tau)) with tau = e*t; n = {}\n", c.param.formula());
+            out += &format!(
+                "# v(t) = exp(W(tau)) with tau = e*t; n = {}\n",
+                c.param.formula()
+            );
             out += "from sympy import Rational, symbols, exp, Add\n";
             out += "tau, e, t = symbols('tau e t')\n";
             for (name, p) in terms() {
                 out += &format!("{name} = {}\n", expression(p, "tau", Format::Sympy));
             }
-            let sum: Vec<String> = (0..=c.order()).map(|k| if k == 0 { "W0".into() } else { format!("e**{}*{}", 2 * k, term_name(k)) }).collect();
+            let sum: Vec<String> = (0..=c.order())
+                .map(|k| {
+                    if k == 0 {
+                        "W0".into()
+                    } else {
+                        format!("e**{}*{}", 2 * k, term_name(k))
+                    }
+                })
+                .collect();
             out += &format!("W = Add({})\n", sum.join(", "));
-            out += &format!("n = {}\n", match c.param {
-                crate::param::Parameterization::Paper => "(1 + e**2)/(1 - e**2)",
-                crate::param::Parameterization::Linear => "1 + e**2",
-                crate::param::Parameterization::Exp => "exp(e**2)",
-            });
+            out += &format!(
+                "n = {}\n",
+                match c.param {
+                    crate::param::Parameterization::Paper => "(1 + e**2)/(1 - e**2)",
+                    crate::param::Parameterization::Linear => "1 + e**2",
+                    crate::param::Parameterization::Exp => "exp(e**2)",
+                }
+            );
             out += "v = exp(W.subs(tau, e*t))\n";
         }
         Format::Mathematica => {
-            out += &format!("(* v(t) = Exp[W[tau]] with tau = e t; n = {} *)\n", c.param.formula());
+            out += &format!(
+                "(* v(t) = Exp[W[tau]] with tau = e t; n = {} *)\n",
+                c.param.formula()
+            );
             for (name, p) in terms() {
                 out += &format!("{name} = {};\n", expression(p, "tau", Format::Mathematica));
             }
-            let sum: Vec<String> = (0..=c.order()).map(|k| if k == 0 { "W0".into() } else { format!("e^{} {}", 2 * k, term_name(k)) }).collect();
+            let sum: Vec<String> = (0..=c.order())
+                .map(|k| {
+                    if k == 0 {
+                        "W0".into()
+                    } else {
+                        format!("e^{} {}", 2 * k, term_name(k))
+                    }
+                })
+                .collect();
             out += &format!("W = {};\n", sum.join(" + "));
-            out += &format!("n = {};\n", match c.param {
-                crate::param::Parameterization::Paper => "(1 + e^2)/(1 - e^2)",
-                crate::param::Parameterization::Linear => "1 + e^2",
-                crate::param::Parameterization::Exp => "Exp[e^2]",
-            });
+            out += &format!(
+                "n = {};\n",
+                match c.param {
+                    crate::param::Parameterization::Paper => "(1 + e^2)/(1 - e^2)",
+                    crate::param::Parameterization::Linear => "1 + e^2",
+                    crate::param::Parameterization::Exp => "Exp[e^2]",
+                }
+            );
             out += "v[t_] = Exp[W /. tau -> e t];\n";
         }
         Format::Symbolica => {
@@ -121,7 +160,11 @@ pub fn document(c: &Coefficients, format: Format) -> String {
             let parts: Vec<String> = (0..=c.order())
                 .map(|k| {
                     let body = expression(c.term(k), "tau", Format::Symbolica);
-                    if k == 0 { format!("({body})") } else { format!("e^{}*({body})", 2 * k) }
+                    if k == 0 {
+                        format!("({body})")
+                    } else {
+                        format!("e^{}*({body})", 2 * k)
+                    }
                 })
                 .collect();
             out = parts.join("+");

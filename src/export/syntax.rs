@@ -6,7 +6,12 @@ use crate::poly::Poly;
 
 /// The non-zero terms of `p` as `(negative, |coefficient|, power)`, lowest power first.
 pub(super) fn terms(p: &Poly) -> Vec<(bool, Rat, usize)> {
-    p.coeffs().into_iter().enumerate().filter(|(_, c)| !c.is_zero()).map(|(k, c)| (c.is_negative(), c.abs(), k)).collect()
+    p.coeffs()
+        .into_iter()
+        .enumerate()
+        .filter(|(_, c)| !c.is_zero())
+        .map(|(k, c)| (c.is_negative(), c.abs(), k))
+        .collect()
 }
 
 fn number(c: &Rat, format: Format) -> String {
@@ -64,11 +69,26 @@ mod tests {
     #[test]
     fn each_syntax_prints_the_paper_v2() {
         let v2 = Poly::from_coeffs(&[rat(-1, 20), rat(0, 1), rat(12, 5), rat(0, 1), rat(-12, 5)]);
-        assert_eq!(expression(&v2, "tau", Format::Text), "-1/20 + 12/5*tau^2 - 12/5*tau^4");
-        assert_eq!(expression(&v2, "tau", Format::Sympy), "-Rational(1, 20) + Rational(12, 5)*tau**2 - Rational(12, 5)*tau**4");
-        assert_eq!(expression(&v2, "tau", Format::Mathematica), "-1/20 + 12/5 tau^2 - 12/5 tau^4");
-        assert_eq!(expression(&v2, "tau", Format::Symbolica), "-1/20+12/5*tau^2-12/5*tau^4");
-        assert_eq!(expression(&Poly::monomial(rat(-1, 1), 1), "x", Format::Text), "-x");
+        assert_eq!(
+            expression(&v2, "tau", Format::Text),
+            "-1/20 + 12/5*tau^2 - 12/5*tau^4"
+        );
+        assert_eq!(
+            expression(&v2, "tau", Format::Sympy),
+            "-Rational(1, 20) + Rational(12, 5)*tau**2 - Rational(12, 5)*tau**4"
+        );
+        assert_eq!(
+            expression(&v2, "tau", Format::Mathematica),
+            "-1/20 + 12/5 tau^2 - 12/5 tau^4"
+        );
+        assert_eq!(
+            expression(&v2, "tau", Format::Symbolica),
+            "-1/20+12/5*tau^2-12/5*tau^4"
+        );
+        assert_eq!(
+            expression(&Poly::monomial(rat(-1, 1), 1), "x", Format::Text),
+            "-x"
+        );
         assert_eq!(expression(&Poly::zero(), "x", Format::Text), "0");
     }
 }

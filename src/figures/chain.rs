@@ -305,13 +305,13 @@ pub fn fig5(t: &Tail, delay: f64) -> Result<Chart> {
         .copied()
         .zip(sim.log_log.iter().copied())
         .collect();
-    let wave_points: Vec<(f64, f64)> = t
-        .wave
-        .t
-        .iter()
-        .copied()
-        .zip(t.wave.log_log.iter().copied())
-        .collect();
+    // Markers about every 0.2 in t: the march's grid is finer (and uneven) than a plot needs.
+    let mut wave_points: Vec<(f64, f64)> = Vec::new();
+    for (&x, &y) in t.wave.t.iter().zip(&t.wave.log_log) {
+        if wave_points.last().is_none_or(|&(last, _)| x >= last + 0.2) {
+            wave_points.push((x, y));
+        }
+    }
     // The reference line of the predicted slope, through the far end of the simulated curve.
     let (t0, y0) = sim_points[0];
     let t1 = sim_points[sim_points.len() - 1].0;
@@ -319,9 +319,10 @@ pub fn fig5(t: &Tail, delay: f64) -> Result<Chart> {
     let caption = format!(
         "v(t): velocity of ball {TAIL_BALL} of the simulated chain (N = {}, n = {}, \
          tolerance {:e}), rescaled to unit delay (measured delay b = {}, t = 0 at its \
-         maximum), sampled exactly ahead of the crest down to |v| = {}; C2 = {C2}. The exact \
-         wave is shown where it is resolved (v ≥ 1e-13 v(0)). Fitted slope of the simulated \
-         curve over {} ≤ t ≤ {}: {}; predicted −ln n = {}.",
+         maximum), sampled exactly ahead of the crest down to |v| = {}; C2 = {C2}. Exact \
+         wave: the spectral solution continued by the leading-edge march in log space, down \
+         to 1e-300. Fitted slopes of the simulated curve over {} ≤ t ≤ {}: {} (exact wave: {}); \
+         predicted −ln n = {}.",
         ChainConfig::default().balls,
         super::util::fraction(t.n),
         ChainConfig::default().tolerance,
@@ -330,6 +331,7 @@ pub fn fig5(t: &Tail, delay: f64) -> Result<Chart> {
         sig(sim.fit_range.0, 3),
         sig(sim.fit_range.1, 3),
         sig(sim.fitted_slope, 4),
+        sig(t.wave.fitted_slope, 4),
         sig(t.predicted_slope, 4),
     );
     Ok(Chart::new(

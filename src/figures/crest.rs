@@ -6,7 +6,7 @@ use crate::error::Result;
 use crate::numeric::chain::{ChainConfig, Profile, unit_delay_profile};
 use crate::numeric::eval::Formula;
 use crate::numeric::nesterenko::Nesterenko;
-use crate::numeric::wave::Wave;
+use crate::numeric::wave::{Depth, EdgeOptions, Wave};
 use crate::plot::{Annotation, Axis, Chart, Color, Legend, Marker, ReferenceLine, Series};
 
 /// The exponent of Figs. 6–8 (Hertzian contact).
@@ -166,13 +166,21 @@ fn departure(approx: &Formula, edge: &[(f64, f64)]) -> Option<f64> {
 pub fn fig8(wave: &Wave, c: &Coefficients, edge: &Profile) -> Result<Chart> {
     let times = linspace(0.0, FIG8_T, 801);
     let peak = wave.peak_velocity();
-    // The exact wave down to its resolution, then the simulation, accurate far below.
-    let exact: Vec<(f64, f64)> = times
+    // The exact wave: spectral down to its resolution, then its leading edge marched in log
+    // space (v is even, so v(t) = v(-t)).
+    let march = wave.leading_edge(&EdgeOptions {
+        depth: Depth::Time(-FIG8_T - 0.5),
+        ..EdgeOptions::default()
+    })?;
+    let mut exact: Vec<(f64, f64)> = times
         .iter()
         .map(|&t| (t, wave.velocity_at(t)))
         .take_while(|&(_, v)| v >= WAVE_FLOOR * peak)
         .collect();
     let resolved_to = exact.last().map_or(0.0, |p| p.0);
+    for &t in times.iter().filter(|&&t| t > resolved_to) {
+        exact.push((t, march.velocity_at(-t)?));
+    }
     let simulated: Vec<(f64, f64)> = edge
         .s
         .iter()
@@ -197,19 +205,13 @@ pub fn fig8(wave: &Wave, c: &Coefficients, edge: &Profile) -> Result<Chart> {
         nesterenko,
         Color::Purple,
     ));
-    let edge_points: Vec<(f64, f64)> = edge
-        .s
-        .iter()
-        .zip(&edge.velocity)
-        .map(|(&s, &v)| (-s, v))
-        .collect();
     let names = ["first", "second", "third"];
     let mut said = Vec::new();
     let mut marks = Vec::new();
     for ((f, &(_, label, color)), name) in formulas(c)?.iter().zip(&ORDERS).zip(names) {
         let points = times.iter().map(|&t| (t, f.velocity(t))).collect();
         chart = chart.series(Series::line(label, points, color));
-        if let Some(t) = departure(f, &edge_points) {
+        if let Some(t) = departure(f, &exact) {
             marks.push((t, name));
             said.push(format!(
                 "{name} order at t = {} (v ≈ {})",
@@ -242,11 +244,12 @@ pub fn fig8(wave: &Wave, c: &Coefficients, edge: &Profile) -> Result<Chart> {
             ));
     }
     Ok(chart.caption(format!(
-        "n = 3/2, unit delay. Exact wave shown down to {WAVE_FLOOR:e} of its peak (t ≤ {}), its \
-         accuracy limit; beyond it the leading edge of ball {EDGE_BALL} of the simulated chain \
-         (N = {}, tolerance {:e}, rescaled to unit delay, sampled exactly; accurate in \
-         relative terms far below), plotted against −t. The relative error reaches 10% \
-         (dashed lines) for the {}. Nesterenko's hump vanishes beyond t = √10 π/4 = {}.",
+        "n = 3/2, unit delay. Exact wave: the spectral solution down to {WAVE_FLOOR:e} of its \
+         peak (t ≤ {}), then its leading edge marched in log space. Circles: the leading edge of \
+         ball {EDGE_BALL} of the simulated chain (N = {}, tolerance {:e}, rescaled to unit delay, \
+         sampled exactly), plotted against −t. The relative error against the exact wave \
+         reaches 10% (dashed lines) for the {}. Nesterenko's hump vanishes beyond \
+         t = √10 π/4 = {}.",
         sig(resolved_to, 3),
         ChainConfig::default().balls,
         ChainConfig::default().tolerance,

@@ -27,7 +27,10 @@ const QUADRATURE_NODES: usize = 24;
 /// the result needs; exact rational arithmetic would give the same doubles at much greater
 /// cost when `e^2` has a large denominator (as the binary value of `n` gives it).
 fn assemble(c: &Coefficients, order: usize, e2: &Rat) -> Vec<f64> {
-    let top_power = (0..=order).map(|k| k + c.term(k).len() / 2).max().unwrap_or(0);
+    let top_power = (0..=order)
+        .map(|k| k + c.term(k).len() / 2)
+        .max()
+        .unwrap_or(0);
     let e2_bits = (e2.denom().bits() as f64 - e2.numer().bits() as f64 + 1.0).max(1.0);
     let bits = 128 + (e2_bits * top_power as f64) as u32 + 64;
     let x = Fixed::from_rat(e2, bits);
@@ -35,7 +38,10 @@ fn assemble(c: &Coefficients, order: usize, e2: &Rat) -> Vec<f64> {
     for m in 1..=top_power {
         powers.push(&powers[m - 1] * &x);
     }
-    let terms = (0..=order).map(|k| c.term(k).len().div_ceil(2)).max().unwrap_or(0);
+    let terms = (0..=order)
+        .map(|k| c.term(k).len().div_ceil(2))
+        .max()
+        .unwrap_or(0);
     let mut d = vec![Fixed::zero(bits); terms];
     for k in 0..=order {
         for (j, coeff) in c.term(k).coeffs().iter().step_by(2).enumerate() {
@@ -64,7 +70,10 @@ impl Formula {
     /// The series truncated after `V_2K` (`K <= c.order()`) at exponent `n > 1`.
     pub fn new(c: &Coefficients, order: usize, n: f64) -> Result<Formula> {
         if order > c.order() {
-            return Err(Error::InvalidInput(format!("order {order} asked of coefficients computed to {}", c.order())));
+            return Err(Error::InvalidInput(format!(
+                "order {order} asked of coefficients computed to {}",
+                c.order()
+            )));
         }
         let e = c.param.e_of_n(n)?;
         let e2 = match c.param {
@@ -73,21 +82,38 @@ impl Formula {
                 let one = Rat::from_integer(1.into());
                 (&n - &one) / (&n + &one)
             }
-            Parameterization::Linear => Rat::from_float(n).expect("finite") - Rat::from_integer(1.into()),
+            Parameterization::Linear => {
+                Rat::from_float(n).expect("finite") - Rat::from_integer(1.into())
+            }
             Parameterization::Exp => Rat::from_float(e * e).expect("finite"),
         };
         let exponent = assemble(c, order, &e2);
         if exponent.iter().any(|x| !x.is_finite()) {
-            return Err(Error::Numeric(format!("the exponent at n = {n} does not fit in double precision")));
+            return Err(Error::Numeric(format!(
+                "the exponent at n = {n} does not fit in double precision"
+            )));
         }
-        let nodes = gauss_legendre(QUADRATURE_NODES, 128).iter().map(|(x, w)| (x.to_f64(), w.to_f64())).collect();
-        Ok(Formula { n, e, param: c.param, order, exponent, alpha: 1.0, nodes })
+        let nodes = gauss_legendre(QUADRATURE_NODES, 128)
+            .iter()
+            .map(|(x, w)| (x.to_f64(), w.to_f64()))
+            .collect();
+        Ok(Formula {
+            n,
+            e,
+            param: c.param,
+            order,
+            exponent,
+            alpha: 1.0,
+            nodes,
+        })
     }
 
     /// The same wave with delay `delay` between balls instead of 1.
     pub fn with_delay(mut self, delay: f64) -> Result<Formula> {
         if !(delay.is_finite() && delay > 0.0) {
-            return Err(Error::InvalidInput(format!("the delay must be a positive number, got {delay}")));
+            return Err(Error::InvalidInput(format!(
+                "the delay must be a positive number, got {delay}"
+            )));
         }
         self.alpha = 1.0 / delay;
         Ok(self)
@@ -96,7 +122,9 @@ impl Formula {
     /// The same wave scaled to the peak velocity `peak`.
     pub fn with_peak_velocity(mut self, peak: f64) -> Result<Formula> {
         if !(peak.is_finite() && peak > 0.0) {
-            return Err(Error::InvalidInput(format!("the peak velocity must be a positive number, got {peak}")));
+            return Err(Error::InvalidInput(format!(
+                "the peak velocity must be a positive number, got {peak}"
+            )));
         }
         let unit_peak = self.exponent[0].exp();
         self.alpha = (peak / unit_peak).powf((self.n - 1.0) / (self.n + 1.0));
@@ -123,7 +151,11 @@ impl Formula {
     pub fn compression(&self, t: f64) -> f64 {
         // Substituting s = alpha t': amplitude / alpha * int_{alpha t}^{alpha t + 1} v_unit.
         let start = self.alpha * t;
-        let unit: f64 = self.nodes.iter().map(|(x, w)| w * self.unit_exponent(start + x).exp()).sum();
+        let unit: f64 = self
+            .nodes
+            .iter()
+            .map(|(x, w)| w * self.unit_exponent(start + x).exp())
+            .sum();
         self.amplitude() / self.alpha * unit
     }
 
@@ -143,7 +175,12 @@ impl Formula {
         // from the crest and bisect the first sign change of W'(t)/t.
         let slope = |t: f64| -> f64 {
             let s = t * t;
-            self.exponent.iter().enumerate().skip(1).rev().fold(0.0, |acc, (j, d)| acc * s + 2.0 * j as f64 * d)
+            self.exponent
+                .iter()
+                .enumerate()
+                .skip(1)
+                .rev()
+                .fold(0.0, |acc, (j, d)| acc * s + 2.0 * j as f64 * d)
         };
         let (mut lo, mut hi) = (0.0, 1e-3);
         while slope(hi) < 0.0 {
@@ -175,7 +212,8 @@ mod tests {
         for t in [0.0, 0.7, 1.9, 3.3] {
             let tau: f64 = e * t;
             let v2 = -1.0 / 20.0 + 12.0 / 5.0 * tau.powi(2) - 12.0 / 5.0 * tau.powi(4);
-            let v4 = -211.0 / 2100.0 + 6.0 / 25.0 * tau.powi(2) + 48.0 / 175.0 * tau.powi(4) - 96.0 / 175.0 * tau.powi(6);
+            let v4 = -211.0 / 2100.0 + 6.0 / 25.0 * tau.powi(2) + 48.0 / 175.0 * tau.powi(4)
+                - 96.0 / 175.0 * tau.powi(6);
             let direct = (0.5 - 6.0 * tau * tau + e * e * v2 + e.powi(4) * v4).exp();
             assert!((f.velocity(t) - direct).abs() <= 1e-14 * direct, "t = {t}");
         }
@@ -192,7 +230,13 @@ mod tests {
         let h = 1.0 / m as f64;
         let simpson: f64 = (0..=m)
             .map(|i| {
-                let w = if i == 0 || i == m { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+                let w = if i == 0 || i == m {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
                 w * f.velocity(t0 + i as f64 * h)
             })
             .sum::<f64>()
@@ -218,7 +262,9 @@ mod tests {
         let c = compute(Parameterization::Paper, 4, |_, _| {}).unwrap();
         assert!(Formula::new(&c, 2, 1.5).unwrap().turning_point().is_none());
         let after_v6 = Formula::new(&c, 3, 1.5).unwrap();
-        let t = after_v6.turning_point().expect("V6 has a positive leading coefficient");
+        let t = after_v6
+            .turning_point()
+            .expect("V6 has a positive leading coefficient");
         assert!(after_v6.velocity(t * 1.5) > after_v6.velocity(t));
         assert!(Formula::new(&c, 4, 1.5).unwrap().turning_point().is_none());
     }

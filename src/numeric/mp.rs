@@ -16,11 +16,17 @@ pub struct Fixed {
 
 impl Fixed {
     pub fn zero(bits: u32) -> Fixed {
-        Fixed { m: Int::zero(), bits }
+        Fixed {
+            m: Int::zero(),
+            bits,
+        }
     }
 
     pub fn from_rat(x: &Rat, bits: u32) -> Fixed {
-        Fixed { m: (x.numer() << bits) / x.denom(), bits }
+        Fixed {
+            m: (x.numer() << bits) / x.denom(),
+            bits,
+        }
     }
 
     pub fn from_f64(x: f64, bits: u32) -> Fixed {
@@ -29,7 +35,10 @@ impl Fixed {
     }
 
     pub fn from_int(k: i64, bits: u32) -> Fixed {
-        Fixed { m: Int::from(k) << bits, bits }
+        Fixed {
+            m: Int::from(k) << bits,
+            bits,
+        }
     }
 
     pub fn to_f64(&self) -> f64 {
@@ -40,7 +49,10 @@ impl Fixed {
     }
 
     pub fn abs(&self) -> Fixed {
-        Fixed { m: self.m.abs(), bits: self.bits }
+        Fixed {
+            m: self.m.abs(),
+            bits: self.bits,
+        }
     }
 
     pub fn is_negative(&self) -> bool {
@@ -48,11 +60,17 @@ impl Fixed {
     }
 
     pub fn div(&self, other: &Fixed) -> Fixed {
-        Fixed { m: (&self.m << self.bits) / &other.m, bits: self.bits }
+        Fixed {
+            m: (&self.m << self.bits) / &other.m,
+            bits: self.bits,
+        }
     }
 
     pub fn div_int(&self, k: i64) -> Fixed {
-        Fixed { m: &self.m / Int::from(k), bits: self.bits }
+        Fixed {
+            m: &self.m / Int::from(k),
+            bits: self.bits,
+        }
     }
 
     fn ulp_scale(&self, x: i64) -> Fixed {
@@ -65,7 +83,10 @@ impl Fixed {
         let bits = self.bits;
         let mag = self.m.bits() as i64 - bits as i64;
         let halvings = (mag + 16).max(0) as u32 + 4;
-        let r = Fixed { m: &self.m >> halvings, bits };
+        let r = Fixed {
+            m: &self.m >> halvings,
+            bits,
+        };
         let mut term = Fixed::from_int(1, bits);
         let mut sum = term.clone();
         for k in 1.. {
@@ -104,28 +125,40 @@ impl Fixed {
 impl Add for &Fixed {
     type Output = Fixed;
     fn add(self, o: &Fixed) -> Fixed {
-        Fixed { m: &self.m + &o.m, bits: self.bits }
+        Fixed {
+            m: &self.m + &o.m,
+            bits: self.bits,
+        }
     }
 }
 
 impl Sub for &Fixed {
     type Output = Fixed;
     fn sub(self, o: &Fixed) -> Fixed {
-        Fixed { m: &self.m - &o.m, bits: self.bits }
+        Fixed {
+            m: &self.m - &o.m,
+            bits: self.bits,
+        }
     }
 }
 
 impl Mul for &Fixed {
     type Output = Fixed;
     fn mul(self, o: &Fixed) -> Fixed {
-        Fixed { m: (&self.m * &o.m) >> self.bits, bits: self.bits }
+        Fixed {
+            m: (&self.m * &o.m) >> self.bits,
+            bits: self.bits,
+        }
     }
 }
 
 impl Neg for &Fixed {
     type Output = Fixed;
     fn neg(self) -> Fixed {
-        Fixed { m: -&self.m, bits: self.bits }
+        Fixed {
+            m: -&self.m,
+            bits: self.bits,
+        }
     }
 }
 
@@ -138,7 +171,9 @@ pub fn gauss_legendre(m: usize, bits: u32) -> Vec<(Fixed, Fixed)> {
         let (mut p0, mut p1) = (one.clone(), x.clone());
         for k in 1..m {
             let k = k as i64;
-            let p2 = (&(&Fixed::from_int(2 * k + 1, bits) * &(x * &p1)) - &(&Fixed::from_int(k, bits) * &p0)).div_int(k + 1);
+            let p2 = (&(&Fixed::from_int(2 * k + 1, bits) * &(x * &p1))
+                - &(&Fixed::from_int(k, bits) * &p0))
+                .div_int(k + 1);
             p0 = p1;
             p1 = p2;
         }
@@ -203,7 +238,10 @@ mod tests {
                 }
                 sum = &sum + &(&p * w);
             }
-            assert!(close(&sum, &Fixed::from_int(1, BITS).div_int(k as i64 + 1), 16), "k = {k}");
+            assert!(
+                close(&sum, &Fixed::from_int(1, BITS).div_int(k as i64 + 1), 16),
+                "k = {k}"
+            );
         }
     }
 }

@@ -1,23 +1,26 @@
 //! The leading edge of the wave (Sec. IV): `ln(-ln(C2 v(t))) ~ ln A - t ln n` as `t -> -inf`.
 //!
-//! Two sources. The simulated chain keeps its relative accuracy far ahead of the crest
-//! (Appendix A), so a ball's velocity rescaled to unit delay reaches `1e-300` and shows the
-//! asymptotic slope. The exact wave, computed spectrally, is accurate only down to about
-//! `1e-15` of its peak, which limits it to the beginning of the edge, where the local slope is
-//! still on its way to `-ln n`.
+//! Two independent sources. The exact wave: its spectral core, continued by
+//! [`Wave::leading_edge`](crate::numeric::wave::Wave::leading_edge), which marches the
+//! integral form of the equation outward in log space and reaches `1e-300` (and beyond) with
+//! relative accuracy of about `1e-12`. And the simulated chain, which keeps some relative
+//! accuracy far ahead of the crest (the paper's Appendix A): a ball's velocity rescaled to unit
+//! delay. Comparing the two measures how many digits the simulation really keeps there.
 
 use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::numeric::chain::{ChainConfig, unit_delay_profile};
-use crate::numeric::wave::solve;
+use crate::numeric::wave::{Depth, EdgeOptions, solve};
 
 /// The paper's constant for Fig. 5.
 pub const C2: f64 = 0.01;
-/// The exact wave is trusted down to this fraction of its peak.
-const WAVE_FLOOR: f64 = 1e-13;
+/// Velocities below this are subnormal and have lost relative precision.
+const SMALLEST_NORMAL: f64 = 1e-300;
+/// Levels at which the simulation is compared with the exact edge.
+pub const COMPARISON_LEVELS: [f64; 4] = [1e-50, 1e-100, 1e-200, 1e-300];
 
-/// `(t, ln(-ln(C2 v(t))))` samples and the slope fitted at the far end.
+/// `(t, ln(-ln(C2 v(t))))` samples, increasing in `t`, and the slope fitted at the far end.
 #[derive(Clone, Debug, Serialize)]
 pub struct TailCurve {
     pub source: &'static str,
@@ -30,6 +33,16 @@ pub struct TailCurve {
     pub smallest_velocity: f64,
 }
 
+/// The simulated velocity against the exact edge where it has fallen to `level`.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Comparison {
+    pub level: f64,
+    /// Unit-delay time of the simulated sample nearest to `level`.
+    pub t: f64,
+    /// `v_simulation / v_exact - 1`.
+    pub relative_difference: f64,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Tail {
     pub n: f64,
@@ -38,15 +51,13 @@ pub struct Tail {
     pub predicted_slope: f64,
     pub wave: TailCurve,
     pub simulation: Option<TailCurve>,
+    pub simulation_vs_exact: Vec<Comparison>,
 }
 
-/// Velocities below this are subnormal and have lost relative precision.
-const SMALLEST_NORMAL: f64 = 1e-300;
-
-fn log_log(v: f64) -> Option<f64> {
+fn log_log(ln_v: f64) -> Option<f64> {
     // ln(C2 v) as a sum: the product underflows for v near the bottom of the double range.
-    let inner = -(C2.ln() + v.ln());
-    (v >= SMALLEST_NORMAL && inner > 0.0).then(|| inner.ln())
+    let inner = -(C2.ln() + ln_v);
+    (inner > 0.0).then(|| inner.ln())
 }
 
 fn fit(t: &[f64], y: &[f64]) -> f64 {
@@ -57,16 +68,23 @@ fn fit(t: &[f64], y: &[f64]) -> f64 {
     num / den
 }
 
-/// Builds a curve from samples `(t, v)` with `t` increasing, fitting the slope over the last
-/// `fit_width` of `t` at the far (most negative) end.
+/// A curve from `(t, ln v)` samples with `t` increasing, fitting the slope over the first
+/// `fit_width` of `t` (the far end).
 fn curve(source: &'static str, samples: Vec<(f64, f64)>, fit_width: f64) -> Result<TailCurve> {
-    let pts: Vec<(f64, f64, f64)> = samples.into_iter().filter_map(|(t, v)| log_log(v).map(|y| (t, y, v))).collect();
+    let pts: Vec<(f64, f64, f64)> = samples
+        .into_iter()
+        .filter_map(|(t, l)| log_log(l).map(|y| (t, y, l)))
+        .collect();
     let Some(&(t0, _, _)) = pts.first() else {
-        return Err(Error::Numeric(format!("no usable tail samples from the {source}")));
+        return Err(Error::Numeric(format!(
+            "no usable tail samples from the {source}"
+        )));
     };
     let window: Vec<&(f64, f64, f64)> = pts.iter().filter(|p| p.0 <= t0 + fit_width).collect();
     if window.len() < 3 {
-        return Err(Error::Numeric(format!("too few tail samples from the {source}")));
+        return Err(Error::Numeric(format!(
+            "too few tail samples from the {source}"
+        )));
     }
     let ts: Vec<f64> = window.iter().map(|p| p.0).collect();
     let ys: Vec<f64> = window.iter().map(|p| p.1).collect();
@@ -74,35 +92,82 @@ fn curve(source: &'static str, samples: Vec<(f64, f64)>, fit_width: f64) -> Resu
         source,
         fitted_slope: fit(&ts, &ys),
         fit_range: (t0, t0 + fit_width),
-        smallest_velocity: pts.iter().map(|p| p.2).fold(f64::INFINITY, f64::min),
+        smallest_velocity: pts.iter().map(|p| p.2).fold(f64::INFINITY, f64::min).exp(),
         t: pts.iter().map(|p| p.0).collect(),
         log_log: pts.iter().map(|p| p.1).collect(),
     })
 }
 
-/// The tail at exponent `n` from the exact wave and, if `chain` is given, from ball `ball`
-/// of the simulation (its profile from `s = -depth` to `-1` at unit delay).
+/// The tail at exponent `n` from the exact wave down to `1e-300` and, if `chain` is given,
+/// from ball `ball` of the simulation (its profile from `s = -depth` to `-1` at unit delay).
 pub fn tail(n: f64, chain: Option<(ChainConfig, usize, f64)>) -> Result<Tail> {
     let wave = solve(n)?;
-    let peak = wave.peak_velocity();
+    let edge = wave.leading_edge(&EdgeOptions {
+        depth: Depth::LnVelocity(SMALLEST_NORMAL.ln()),
+        ..EdgeOptions::default()
+    })?;
+    // The march's own samples where it runs, the spectral core from there to t = -1/2.
     let profile = wave.profile();
-    let wave_samples: Vec<(f64, f64)> = profile
+    let mut samples: Vec<(f64, f64)> = edge
         .t
         .iter()
-        .zip(&profile.v)
-        .filter(|(t, v)| **t <= -0.5 && **v >= WAVE_FLOOR * peak)
-        .map(|(t, v)| (*t, *v))
+        .copied()
+        .zip(edge.ln_v.iter().copied())
+        .filter(|(t, _)| *t < edge.start)
         .collect();
-    let wave_curve = curve("exact wave", wave_samples, 1.0)?;
-    let simulation = match chain {
+    samples.extend(
+        profile
+            .t
+            .iter()
+            .zip(&profile.v)
+            .filter(|(t, _)| **t >= edge.start && **t <= -0.5)
+            .map(|(t, v)| (*t, v.ln())),
+    );
+    let wave_curve = curve("exact wave", samples, 3.0)?;
+
+    let (simulation, simulation_vs_exact) = match chain {
         Some((config, ball, depth)) => {
-            let config = ChainConfig { exponent: n, ..config };
+            let config = ChainConfig {
+                exponent: n,
+                ..config
+            };
             let steps = (depth * 20.0) as usize;
-            let s: Vec<f64> = (0..=steps).map(|i| -depth + (depth - 1.0) * i as f64 / steps as f64).collect();
+            let s: Vec<f64> = (0..=steps)
+                .map(|i| -depth + (depth - 1.0) * i as f64 / steps as f64)
+                .collect();
             let p = unit_delay_profile(&config, ball, &s)?;
-            Some(curve("simulation", s.into_iter().zip(p.velocity).collect(), 3.0)?)
+            let usable: Vec<(f64, f64)> = s
+                .iter()
+                .zip(&p.velocity)
+                .filter(|(_, v)| **v >= SMALLEST_NORMAL)
+                .map(|(t, v)| (*t, v.ln()))
+                .collect();
+            let comparisons = COMPARISON_LEVELS
+                .iter()
+                .filter_map(|&level| {
+                    let &(t, ln_sim) = usable.iter().min_by(|a, b| {
+                        (a.1 - level.ln())
+                            .abs()
+                            .total_cmp(&(b.1 - level.ln()).abs())
+                    })?;
+                    let ln_exact = edge.ln_velocity_at(t).ok()?;
+                    ((ln_sim - level.ln()).abs() < 5.0).then(|| Comparison {
+                        level,
+                        t,
+                        relative_difference: (ln_sim - ln_exact).exp_m1(),
+                    })
+                })
+                .collect();
+            (Some(curve("simulation", usable, 3.0)?), comparisons)
         }
-        None => None,
+        None => (None, Vec::new()),
     };
-    Ok(Tail { n, c2: C2, predicted_slope: -n.ln(), wave: wave_curve, simulation })
+    Ok(Tail {
+        n,
+        c2: C2,
+        predicted_slope: -n.ln(),
+        wave: wave_curve,
+        simulation,
+        simulation_vs_exact,
+    })
 }

@@ -60,19 +60,32 @@ pub struct Validation {
 
 fn core_times(e: f64) -> Vec<f64> {
     let end = CORE_TAU / e;
-    (0..CORE_SAMPLES).map(|i| end * i as f64 / (CORE_SAMPLES - 1) as f64).collect()
+    (0..CORE_SAMPLES)
+        .map(|i| end * i as f64 / (CORE_SAMPLES - 1) as f64)
+        .collect()
 }
 
 fn max_error(approx: impl Fn(f64) -> f64, reference: &[f64], times: &[f64]) -> f64 {
-    times.iter().zip(reference).map(|(&t, r)| (approx(t) - r).abs()).fold(0.0, f64::max)
+    times
+        .iter()
+        .zip(reference)
+        .map(|(&t, r)| (approx(t) - r).abs())
+        .fold(0.0, f64::max)
 }
 
 fn relative(approx: impl Fn(f64) -> f64, reference: impl Fn(f64) -> f64) -> Vec<f64> {
-    REPORT_TIMES.iter().map(|&t| (approx(t) - reference(t)) / reference(t)).collect()
+    REPORT_TIMES
+        .iter()
+        .map(|&t| (approx(t) - reference(t)) / reference(t))
+        .collect()
 }
 
 fn label(order: usize) -> String {
-    if order == 0 { "V0".into() } else { format!("V0..V{}", 2 * order) }
+    if order == 0 {
+        "V0".into()
+    } else {
+        format!("V0..V{}", 2 * order)
+    }
 }
 
 /// The simulated ball's profile at unit delay, sampled at `times` (and their negatives,
@@ -89,46 +102,72 @@ fn simulated(chain: &ChainConfig, ball: usize, times: &[f64]) -> Result<Simulate
     let even = |i: usize| 0.5 * (profile.velocity[2 * i] + profile.velocity[2 * i + 1]);
     Ok(Simulated {
         at: (0..times.len()).map(even).collect(),
-        at_report: (times.len()..times.len() + REPORT_TIMES.len()).map(even).collect(),
+        at_report: (times.len()..times.len() + REPORT_TIMES.len())
+            .map(even)
+            .collect(),
     })
 }
 
 /// Tabulates every truncation in `orders` (each `<= c.order()`) and Nesterenko's
 /// approximation at exponent `n`, against the exact wave and, if `chain` is given, against
 /// ball `ball` of that simulated chain.
-pub fn validate(c: &Coefficients, n: f64, orders: &[usize], chain: Option<(ChainConfig, usize)>) -> Result<Validation> {
+pub fn validate(
+    c: &Coefficients,
+    n: f64,
+    orders: &[usize],
+    chain: Option<(ChainConfig, usize)>,
+) -> Result<Validation> {
     if orders.is_empty() {
-        return Err(Error::InvalidInput("no truncation orders to validate".into()));
+        return Err(Error::InvalidInput(
+            "no truncation orders to validate".into(),
+        ));
     }
     let e = c.param.e_of_n(n)?;
     let wave = solve(n)?;
     let times = core_times(e);
     let exact: Vec<f64> = times.iter().map(|&t| wave.velocity_at(t)).collect();
     let sim = match &chain {
-        Some((config, ball)) => Some(simulated(&ChainConfig { exponent: n, ..*config }, *ball, &times)?),
+        Some((config, ball)) => Some(simulated(
+            &ChainConfig {
+                exponent: n,
+                ..*config
+            },
+            *ball,
+            &times,
+        )?),
         None => None,
     };
     let mut rows = Vec::new();
-    let mut add = |label: String, order: Option<usize>, v: &dyn Fn(f64) -> f64, turns: Option<f64>| {
-        rows.push(Row {
-            label,
-            order,
-            max_error_wave: max_error(v, &exact, &times),
-            relative_error_wave: relative(v, |t| wave.velocity_at(t)),
-            max_error_simulation: sim.as_ref().map(|s| max_error(v, &s.at, &times)),
-            relative_error_simulation: sim.as_ref().map(|s| {
-                REPORT_TIMES.iter().zip(&s.at_report).map(|(&t, r)| (v(t) - r) / r).collect()
-            }),
-            turns_upward_at: turns,
-        });
-    };
+    let mut add =
+        |label: String, order: Option<usize>, v: &dyn Fn(f64) -> f64, turns: Option<f64>| {
+            rows.push(Row {
+                label,
+                order,
+                max_error_wave: max_error(v, &exact, &times),
+                relative_error_wave: relative(v, |t| wave.velocity_at(t)),
+                max_error_simulation: sim.as_ref().map(|s| max_error(v, &s.at, &times)),
+                relative_error_simulation: sim.as_ref().map(|s| {
+                    REPORT_TIMES
+                        .iter()
+                        .zip(&s.at_report)
+                        .map(|(&t, r)| (v(t) - r) / r)
+                        .collect()
+                }),
+                turns_upward_at: turns,
+            });
+        };
     for &k in orders {
         let f = Formula::new(c, k, n)?;
         add(label(k), Some(k), &|t| f.velocity(t), f.turning_point());
     }
     let nest = Nesterenko::new(n)?;
     add("Nesterenko".into(), None, &|t| nest.velocity(t), None);
-    let wave_vs_simulation = sim.as_ref().map(|s| s.at.iter().zip(&exact).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max));
+    let wave_vs_simulation = sim.as_ref().map(|s| {
+        s.at.iter()
+            .zip(&exact)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    });
     Ok(Validation {
         n,
         e,
@@ -183,7 +222,10 @@ pub const SWEEP_TOLERANCE: f64 = 0.25;
 fn slope(points: &[(f64, f64)]) -> f64 {
     let pts: Vec<(f64, f64)> = points.iter().map(|(x, y)| (x.ln(), y.ln())).collect();
     let k = pts.len() as f64;
-    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / k, pts.iter().map(|p| p.1).sum::<f64>() / k);
+    let (mx, my) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / k,
+        pts.iter().map(|p| p.1).sum::<f64>() / k,
+    );
     let num: f64 = pts.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
     let den: f64 = pts.iter().map(|(x, _)| (x - mx) * (x - mx)).sum();
     num / den
@@ -192,7 +234,9 @@ fn slope(points: &[(f64, f64)]) -> f64 {
 /// Fits the convergence rate of each truncation in `orders` over the exponents `ns`.
 pub fn sweep(c: &Coefficients, ns: &[f64], orders: &[usize]) -> Result<Sweep> {
     if ns.len() < 2 {
-        return Err(Error::InvalidInput("a sweep needs at least two values of n".into()));
+        return Err(Error::InvalidInput(
+            "a sweep needs at least two values of n".into(),
+        ));
     }
     let mut errors: Vec<Vec<(f64, f64)>> = vec![Vec::new(); orders.len()];
     for &n in ns {
@@ -211,8 +255,18 @@ pub fn sweep(c: &Coefficients, ns: &[f64], orders: &[usize]) -> Result<Sweep> {
         .map(|(&k, errors)| {
             let fitted = slope(&errors);
             let expected = 2 * k + 2;
-            SweepRow { order: k, expected_slope: expected, fitted_slope: fitted, passed: (fitted - expected as f64).abs() <= SWEEP_TOLERANCE, errors }
+            SweepRow {
+                order: k,
+                expected_slope: expected,
+                fitted_slope: fitted,
+                passed: (fitted - expected as f64).abs() <= SWEEP_TOLERANCE,
+                errors,
+            }
         })
         .collect();
-    Ok(Sweep { ns: ns.to_vec(), rows, tolerance: SWEEP_TOLERANCE })
+    Ok(Sweep {
+        ns: ns.to_vec(),
+        rows,
+        tolerance: SWEEP_TOLERANCE,
+    })
 }

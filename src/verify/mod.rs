@@ -39,5 +39,9 @@ pub fn exact_check(c: &Coefficients, order: usize) -> ExactCheck {
     let n = c.param.n_coefficients(last_zero + 2);
     let residual = oracle::residual(&w, &n, last_zero + 2);
     let first_nonzero = residual.iter().position(|p| p.iter().any(|x| !x.is_zero()));
-    ExactCheck { order, last_zero, first_nonzero }
+    ExactCheck {
+        order,
+        last_zero,
+        first_nonzero,
+    }
 }

@@ -64,7 +64,13 @@ fn mul(a: &P, b: &P) -> P {
 }
 
 fn deriv(a: &P) -> P {
-    trim(a.iter().enumerate().skip(1).map(|(i, x)| x * Q::from_integer(BigInt::from(i))).collect())
+    trim(
+        a.iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, x)| x * Q::from_integer(BigInt::from(i)))
+            .collect(),
+    )
 }
 
 fn int(k: usize) -> Q {
@@ -86,7 +92,9 @@ fn series_add(a: &S, b: &S) -> S {
 fn series_exp(z: &S) -> S {
     let mut y: S = vec![vec![Q::one()]];
     for m in 1..z.len() {
-        let sum = (1..=m).fold(Vec::new(), |acc, j| add(&acc, &scale(&mul(&z[j], &y[m - j]), &int(j))));
+        let sum = (1..=m).fold(Vec::new(), |acc, j| {
+            add(&acc, &scale(&mul(&z[j], &y[m - j]), &int(j)))
+        });
         y.push(scale(&sum, &(Q::one() / int(m))));
     }
     y
@@ -96,7 +104,9 @@ fn series_exp(z: &S) -> S {
 fn series_log(a: &S) -> S {
     let mut l: S = vec![Vec::new()];
     for m in 1..a.len() {
-        let sum = (1..m).fold(Vec::new(), |acc, j| add(&acc, &scale(&mul(&l[j], &a[m - j]), &int(j))));
+        let sum = (1..m).fold(Vec::new(), |acc, j| {
+            add(&acc, &scale(&mul(&l[j], &a[m - j]), &int(j)))
+        });
         l.push(add(&a[m], &scale(&sum, &(-Q::one() / int(m)))));
     }
     l
@@ -148,19 +158,38 @@ pub fn residual(w: &[P], n: &[Q], order: usize) -> S {
         p = series_add(&dp, &wp);
     }
 
-    let nu: S = (0..order).map(|i| if i == 0 { Vec::new() } else { vec![n[i].clone()] }).collect();
+    let nu: S = (0..order)
+        .map(|i| {
+            if i == 0 {
+                Vec::new()
+            } else {
+                vec![n[i].clone()]
+            }
+        })
+        .collect();
     let n_series: S = (0..order).map(|i| vec![n[i].clone()]).collect();
-    let exponent = series_add(&series_mul(&nu, &ws), &series_mul(&n_series, &series_log(&s)));
+    let exponent = series_add(
+        &series_mul(&nu, &ws),
+        &series_mul(&n_series, &series_log(&s)),
+    );
     let f = series_exp(&exponent);
 
     let minus_one = -Q::one();
     let w_back = series_shift(&ws, &minus_one);
-    let diff: S = w_back.iter().zip(&ws).map(|(a, b)| add(a, &scale(b, &minus_one))).collect();
+    let diff: S = w_back
+        .iter()
+        .zip(&ws)
+        .map(|(a, b)| add(a, &scale(b, &minus_one)))
+        .collect();
     let behind = series_mul(&series_exp(&diff), &series_shift(&f, &minus_one));
 
     (0..order)
         .map(|m| {
-            let lhs = if m >= 1 { w_prime[m - 1].clone() } else { Vec::new() };
+            let lhs = if m >= 1 {
+                w_prime[m - 1].clone()
+            } else {
+                Vec::new()
+            };
             add(&add(&lhs, &scale(&f[m], &minus_one)), &behind[m])
         })
         .collect()

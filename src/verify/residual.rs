@@ -41,23 +41,39 @@ impl ResidualScaling {
 /// (the coefficients grow roughly like `(2K)!`, so `e` must shrink like `1/K`).
 pub fn default_es(order: usize) -> Vec<Rat> {
     let base = 8 * (order as i64 + 2);
-    [10, 12, 14, 16].iter().map(|&f| rat(10, base * f)).collect()
+    [10, 12, 14, 16]
+        .iter()
+        .map(|&f| rat(10, base * f))
+        .collect()
 }
 
 /// Measures `max |rho|` over `tau = e t` in `{0.1, 0.3, ..., 1.9}` for each `e` and fits the
 /// slope of `log max|rho|` against `log e` (`rho` is odd in `t`, so `t > 0` suffices).
 pub fn residual_scaling(coeffs: &Coefficients, order: usize, es: &[Rat]) -> ResidualScaling {
     let expected = 2 * order + 5;
-    let smallest = es.iter().map(|e| e.numer().bits() as f64 - e.denom().bits() as f64).fold(0.0, f64::min);
+    let smallest = es
+        .iter()
+        .map(|e| e.numer().bits() as f64 - e.denom().bits() as f64)
+        .fold(0.0, f64::min);
     let bits = (64.0 + (expected as f64 + 4.0) * (-smallest + 1.0)) as u32;
     let points = (expected / 2 + 8).max(16);
     let rule = gauss_legendre(points, bits);
     let samples: Vec<ResidualSample> = es
         .iter()
-        .map(|e| ResidualSample { e: rat_to_f64(e), max_residual: max_residual(coeffs, order, e, &rule, bits) })
+        .map(|e| ResidualSample {
+            e: rat_to_f64(e),
+            max_residual: max_residual(coeffs, order, e, &rule, bits),
+        })
         .collect();
     let fitted = fit_slope(&samples);
-    ResidualScaling { order, expected_slope: expected, fitted_slope: fitted, samples, precision_bits: bits, quadrature_points: points }
+    ResidualScaling {
+        order,
+        expected_slope: expected,
+        fitted_slope: fitted,
+        samples,
+        precision_bits: bits,
+        quadrature_points: points,
+    }
 }
 
 fn rat_to_f64(x: &Rat) -> f64 {
@@ -65,11 +81,16 @@ fn rat_to_f64(x: &Rat) -> f64 {
 }
 
 fn fit_slope(samples: &[ResidualSample]) -> f64 {
-    let pts: Vec<(f64, f64)> = samples.iter().map(|s| (s.e.ln(), s.max_residual.ln())).collect();
+    let pts: Vec<(f64, f64)> = samples
+        .iter()
+        .map(|s| (s.e.ln(), s.max_residual.ln()))
+        .collect();
     let k = pts.len() as f64;
     let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
     let (mx, my) = (sx / k, sy / k);
-    let (num, den) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + (x - mx) * (y - my), b + (x - mx) * (x - mx)));
+    let (num, den) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
+    });
     num / den
 }
 
@@ -88,7 +109,10 @@ fn exponent_at(coeffs: &Coefficients, order: usize, e: &Rat) -> Poly {
 fn n_at(param: Parameterization, e: &Rat, bits: u32) -> Fixed {
     let e2 = e * e;
     match param {
-        Parameterization::Paper => Fixed::from_rat(&((Rat::from_integer(1.into()) + &e2) / (Rat::from_integer(1.into()) - &e2)), bits),
+        Parameterization::Paper => Fixed::from_rat(
+            &((Rat::from_integer(1.into()) + &e2) / (Rat::from_integer(1.into()) - &e2)),
+            bits,
+        ),
         Parameterization::Linear => Fixed::from_rat(&(Rat::from_integer(1.into()) + e2), bits),
         Parameterization::Exp => Fixed::from_rat(&e2, bits).exp(),
     }
@@ -102,14 +126,22 @@ fn eval_fixed(p: &Poly, x: &Fixed, bits: u32) -> Fixed {
     acc
 }
 
-fn max_residual(coeffs: &Coefficients, order: usize, e: &Rat, rule: &[(Fixed, Fixed)], bits: u32) -> f64 {
+fn max_residual(
+    coeffs: &Coefficients,
+    order: usize,
+    e: &Rat,
+    rule: &[(Fixed, Fixed)],
+    bits: u32,
+) -> f64 {
     let w = exponent_at(coeffs, order, e);
     let w_prime = w.derivative();
     let n = n_at(coeffs.param, e, bits);
     let ef = Fixed::from_rat(e, bits);
     let v = |t: &Fixed| eval_fixed(&w, &(&ef * t), bits).exp();
     let compression = |t: &Fixed| {
-        rule.iter().fold(Fixed::zero(bits), |acc, (s, wt)| &acc + &(wt * &v(&(t + s))))
+        rule.iter().fold(Fixed::zero(bits), |acc, (s, wt)| {
+            &acc + &(wt * &v(&(t + s)))
+        })
     };
     let one = Fixed::from_int(1, bits);
     let mut worst = 0.0f64;

@@ -4,7 +4,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn solitary(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_solitary")).args(args).output().expect("run solitary")
+    Command::new(env!("CARGO_BIN_EXE_solitary"))
+        .args(args)
+        .output()
+        .expect("run solitary")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -37,7 +40,10 @@ fn bad_input_is_one_line_on_stderr_with_exit_2() {
         let err = stderr(&o);
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
         assert!(err.starts_with("solitary: "), "{args:?}: {err}");
-        assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
+        assert!(
+            !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+            "{err}"
+        );
         assert!(o.stdout.is_empty(), "{args:?}");
     }
 }
@@ -53,7 +59,15 @@ fn a_huge_order_states_its_cost() {
 fn unwritable_output_leaves_nothing_behind() {
     let dir = scratch("unwritable");
     let target = dir.join("missing-dir").join("v.json");
-    let o = solitary(&["coeffs", "--order", "3", "--format", "json", "--out", target.to_str().unwrap()]);
+    let o = solitary(&[
+        "coeffs",
+        "--order",
+        "3",
+        "--format",
+        "json",
+        "--out",
+        target.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!target.exists());
     // A failed write over an existing file keeps the old contents (the target is a directory).
@@ -61,7 +75,13 @@ fn unwritable_output_leaves_nothing_behind() {
     std::fs::create_dir(&as_dir).unwrap();
     let o = solitary(&["coeffs", "--out", as_dir.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(std::fs::read_dir(&dir).unwrap().all(|e| !e.unwrap().file_name().to_string_lossy().ends_with(".tmp")));
+    assert!(
+        std::fs::read_dir(&dir).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .ends_with(".tmp"))
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -71,7 +91,15 @@ fn json_goes_to_stdout_and_to_a_file_identically() {
     let file = dir.join("c.json");
     let to_stdout = solitary(&["coeffs", "--order", "4", "--format", "json"]);
     assert!(to_stdout.status.success());
-    let to_file = solitary(&["coeffs", "--order", "4", "--format", "json", "--out", file.to_str().unwrap()]);
+    let to_file = solitary(&[
+        "coeffs",
+        "--order",
+        "4",
+        "--format",
+        "json",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
     assert!(to_file.status.success() && to_file.stdout.is_empty());
     assert_eq!(std::fs::read(&file).unwrap(), to_stdout.stdout);
     let v: serde_json::Value = serde_json::from_slice(&to_stdout.stdout).unwrap();
@@ -106,10 +134,16 @@ fn verify_passes_both_checks() {
 fn every_format_prints_v2() {
     for (format, needle) in [
         ("text", "V2 = -1/20 + 12/5*tau^2 - 12/5*tau^4"),
-        ("sympy", "V2 = -Rational(1, 20) + Rational(12, 5)*tau**2 - Rational(12, 5)*tau**4"),
+        (
+            "sympy",
+            "V2 = -Rational(1, 20) + Rational(12, 5)*tau**2 - Rational(12, 5)*tau**4",
+        ),
         ("mathematica", "V2 = -1/20 + 12/5 tau^2 - 12/5 tau^4;"),
         ("symbolica", "e^2*(-1/20+12/5*tau^2-12/5*tau^4)"),
-        ("latex", r"V_{2} &= -\frac{1}{20} + \frac{12}{5}\tau^{2} - \frac{12}{5}\tau^{4}"),
+        (
+            "latex",
+            r"V_{2} &= -\frac{1}{20} + \frac{12}{5}\tau^{2} - \frac{12}{5}\tau^{4}",
+        ),
     ] {
         let o = solitary(&["coeffs", "--order", "2", "--format", format]);
         assert!(o.status.success());
@@ -132,7 +166,10 @@ fn the_latex_document_compiles_with_pdflatex() {
     let log = std::fs::read_to_string(dir.join("series.log")).unwrap_or_default();
     assert!(run.status.success(), "pdflatex failed:\n{log}");
     assert!(std::fs::metadata(dir.join("series.pdf")).unwrap().len() > 10_000);
-    assert!(!log.contains("Overfull \\hbox"), "overfull lines in the document");
+    assert!(
+        !log.contains("Overfull \\hbox"),
+        "overfull lines in the document"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -141,13 +178,26 @@ fn numeric_commands_give_the_documented_json_fields() {
     let o = solitary(&["wave", "--n", "1.5", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let w: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    for key in ["n", "peak_velocity", "peak_compression", "momentum", "kinetic_energy", "potential_energy", "residual"] {
+    for key in [
+        "n",
+        "peak_velocity",
+        "peak_compression",
+        "momentum",
+        "kinetic_energy",
+        "potential_energy",
+        "residual",
+    ] {
         assert!(w[key].is_number(), "wave.{key}");
     }
     assert!(w["residual"].as_f64().unwrap() < 1e-13);
-    assert_eq!(w["profile"]["t"].as_array().unwrap().len(), w["profile"]["v"].as_array().unwrap().len());
+    assert_eq!(
+        w["profile"]["t"].as_array().unwrap().len(),
+        w["profile"]["v"].as_array().unwrap().len()
+    );
 
-    let o = solitary(&["simulate", "--balls", "30", "--n", "1.5", "--format", "json"]);
+    let o = solitary(&[
+        "simulate", "--balls", "30", "--n", "1.5", "--format", "json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(s["final_velocities"].as_array().unwrap().len(), 30);
@@ -155,7 +205,9 @@ fn numeric_commands_give_the_documented_json_fields() {
     assert!(s["energy_error"].as_f64().unwrap().abs() < 1e-11);
     assert!(s["delay"].as_f64().unwrap() > 0.0);
 
-    let o = solitary(&["eval", "--n", "1.5", "--order", "2", "--t", "0,1", "--format", "json"]);
+    let o = solitary(&[
+        "eval", "--n", "1.5", "--order", "2", "--t", "0,1", "--format", "json",
+    ]);
     let e: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let v0 = e["v"][0].as_f64().unwrap();
     let e2: f64 = 0.2;
@@ -196,12 +248,18 @@ fn numeric_bad_input_is_refused_cleanly() {
     // A truncation whose exponent turns upward: a clear error, not inf in the output.
     let o = solitary(&["eval", "--n", "1.5", "--order", "3", "--t", "0:200:50"]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("positive leading coefficient"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("positive leading coefficient"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn validate_sweep_passes() {
-    let o = solitary(&["validate", "--n", "1.5", "--orders", "0..4", "--sweep", "--format", "json"]);
+    let o = solitary(&[
+        "validate", "--n", "1.5", "--orders", "0..4", "--sweep", "--format", "json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["passed"], true);

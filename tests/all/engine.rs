@@ -79,7 +79,10 @@ fn reexpand(other: &Coefficients, y: &[Rat], s2: &[Rat], order: usize) -> Vec<Po
         let mut scaled = Series::new(vec![], len);
         let mut s_power = Series::from_constants(&[Rat::from_integer(1.into())], len);
         for j in (0..=v.degree().unwrap_or(0)).step_by(2) {
-            let term = s_power.scale(&v.coeff(j)).mul(&Series::new(vec![Poly::monomial(Rat::from_integer(1.into()), j)], len));
+            let term = s_power.scale(&v.coeff(j)).mul(&Series::new(
+                vec![Poly::monomial(Rat::from_integer(1.into()), j)],
+                len,
+            ));
             scaled = scaled.add(&term);
             s_power = s_power.mul(&s2s);
         }
@@ -98,20 +101,49 @@ fn the_parameterisations_are_one_series_in_different_variables() {
     let paper = coeffs(Parameterization::Paper, order);
     let linear = coeffs(Parameterization::Linear, order);
     // y = x/(2+x) = sum_{i>=1} (-1)^(i+1) x^i / 2^i ;  s^2 = y/x = 1/(2+x)
-    let y: Vec<Rat> = (0..=order).map(|i| if i == 0 { rat(0, 1) } else { rat(if i % 2 == 1 { 1 } else { -1 }, 1 << i) }).collect();
-    let s2: Vec<Rat> = (0..=order).map(|i| rat(if i % 2 == 0 { 1 } else { -1 }, 2 << i)).collect();
+    let y: Vec<Rat> = (0..=order)
+        .map(|i| {
+            if i == 0 {
+                rat(0, 1)
+            } else {
+                rat(if i % 2 == 1 { 1 } else { -1 }, 1 << i)
+            }
+        })
+        .collect();
+    let s2: Vec<Rat> = (0..=order)
+        .map(|i| rat(if i % 2 == 0 { 1 } else { -1 }, 2 << i))
+        .collect();
     let re = reexpand(&paper, &y, &s2, order);
-    for k in 0..=order {
-        assert_eq!(re[k], *linear.term(k), "linear V{} from the paper's series", 2 * k);
+    for (k, term) in re.iter().enumerate() {
+        assert_eq!(
+            *term,
+            *linear.term(k),
+            "linear V{} from the paper's series",
+            2 * k
+        );
     }
 
     // n = exp(x): e_p^2 = tanh(x/2) = x/2 - x^3/24 + x^5/240 - 17 x^7/40320 + ...
-    let tanh_half = [rat(0, 1), rat(1, 2), rat(0, 1), rat(-1, 24), rat(0, 1), rat(1, 240), rat(0, 1), rat(-17, 40320)];
+    let tanh_half = [
+        rat(0, 1),
+        rat(1, 2),
+        rat(0, 1),
+        rat(-1, 24),
+        rat(0, 1),
+        rat(1, 240),
+        rat(0, 1),
+        rat(-17, 40320),
+    ];
     let s2: Vec<Rat> = (0..=order).map(|i| tanh_half[i + 1].clone()).collect();
     let exp = coeffs(Parameterization::Exp, order);
     let re = reexpand(&paper, &tanh_half[..=order], &s2, order);
-    for k in 0..=order {
-        assert_eq!(re[k], *exp.term(k), "exp V{} from the paper's series", 2 * k);
+    for (k, term) in re.iter().enumerate() {
+        assert_eq!(
+            *term,
+            *exp.term(k),
+            "exp V{} from the paper's series",
+            2 * k
+        );
     }
 }
 
@@ -122,6 +154,8 @@ fn series_shift_matches_exact_polynomial_shift() {
     // Evaluate the truncated shift at e = 1/4 exactly and compare with p(tau - 1/4).
     let e = rat(1, 4);
     let at = rat(2, 9);
-    let sum: Rat = (0..8).map(|i| f.coeff(i).eval(&at) * num_traits::pow(e.clone(), i)).sum();
+    let sum: Rat = (0..8)
+        .map(|i| f.coeff(i).eval(&at) * num_traits::pow(e.clone(), i))
+        .sum();
     assert_eq!(sum, p.eval(&(at - e)));
 }

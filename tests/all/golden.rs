@@ -9,7 +9,10 @@ use solitary::param::Parameterization;
 const GOLDEN_ORDER: usize = 20;
 
 fn golden(name: &str) -> String {
-    let path = format!("{}/derivations/coefficients/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/derivations/coefficients/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
@@ -18,9 +21,16 @@ fn golden_files_are_reproduced() {
     for param in Parameterization::ALL {
         let c = compute(param, GOLDEN_ORDER, |_, _| {}).unwrap();
         let json = document(&c, Format::Json);
-        assert!(json == golden(&format!("{}.json", param.name())), "{}.json differs", param.name());
+        assert!(
+            json == golden(&format!("{}.json", param.name())),
+            "{}.json differs",
+            param.name()
+        );
         if param == Parameterization::Paper {
-            assert!(latex_document(&c) == golden("paper.tex"), "paper.tex differs");
+            assert!(
+                latex_document(&c) == golden("paper.tex"),
+                "paper.tex differs"
+            );
         }
     }
 }
@@ -42,10 +52,17 @@ fn golden_json_follows_the_fixed_layout() {
                 assert_eq!(s, "0");
             }
             let (p, q) = s.split_once('/').unwrap_or((s, "1"));
-            let (p, q): (num_bigint::BigInt, num_bigint::BigInt) = (p.parse().unwrap(), q.parse().unwrap());
-            assert!(q > 0.into() && num_integer::Integer::gcd(&p, &q) == 1.into(), "{s}");
+            let (p, q): (num_bigint::BigInt, num_bigint::BigInt) =
+                (p.parse().unwrap(), q.parse().unwrap());
+            assert!(
+                q > 0.into() && num_integer::Integer::gcd(&p, &q) == 1.into(),
+                "{s}"
+            );
             assert!(!s.ends_with("/1"), "{s}");
         }
     }
-    assert_eq!(parsed.v[0].coefficients, ["-1/20", "0", "12/5", "0", "-12/5"]);
+    assert_eq!(
+        parsed.v[0].coefficients,
+        ["-1/20", "0", "12/5", "0", "-12/5"]
+    );
 }

@@ -12,7 +12,13 @@ use solitary::param::Parameterization;
 #[test]
 fn each_order_improves_on_the_last_at_three_halves_and_beats_nesterenko() {
     let c = compute(Parameterization::Paper, 4, |_, _| {}).unwrap();
-    let v = validate(&c, 1.5, &[0, 1, 2, 3, 4], Some((ChainConfig::default(), 50))).unwrap();
+    let v = validate(
+        &c,
+        1.5,
+        &[0, 1, 2, 3, 4],
+        Some((ChainConfig::default(), 50)),
+    )
+    .unwrap();
     let errors: Vec<f64> = v.rows.iter().map(|r| r.max_error_wave).collect();
     for k in 1..5 {
         assert!(errors[k] < errors[k - 1], "K = {k}: {errors:?}");
@@ -25,17 +31,28 @@ fn each_order_improves_on_the_last_at_three_halves_and_beats_nesterenko() {
     // Two independent numerical solutions: the exact wave and ball 50 of the simulated chain.
     let agreement = v.wave_vs_simulation.unwrap();
     assert!(agreement < 1e-7, "exact wave vs simulation: {agreement:e}");
-    assert!(v.rows[3].turns_upward_at.is_some(), "V6's leading coefficient is positive");
+    assert!(
+        v.rows[3].turns_upward_at.is_some(),
+        "V6's leading coefficient is positive"
+    );
     assert!(v.rows[4].turns_upward_at.is_none());
 }
 
 #[test]
 fn truncation_errors_shrink_like_e_to_the_2k_plus_2() {
     let c = compute(Parameterization::Paper, 4, |_, _| {}).unwrap();
-    let ns: Vec<f64> = SWEEP_E.iter().map(|&e| Parameterization::Paper.n_of_e(e)).collect();
+    let ns: Vec<f64> = SWEEP_E
+        .iter()
+        .map(|&e| Parameterization::Paper.n_of_e(e))
+        .collect();
     let s = sweep(&c, &ns, &[0, 1, 2, 3, 4]).unwrap();
     for r in &s.rows {
-        assert!((r.fitted_slope - r.expected_slope as f64).abs() < 0.15, "K = {}: slope {}", r.order, r.fitted_slope);
+        assert!(
+            (r.fitted_slope - r.expected_slope as f64).abs() < 0.15,
+            "K = {}: slope {}",
+            r.order,
+            r.fitted_slope
+        );
     }
     assert!(s.passed());
 }
@@ -62,16 +79,46 @@ fn nesterenko_reduces_to_the_paper_at_three_halves() {
         let expected = 25.0 / 16.0 * (2.0 * t / 10f64.sqrt()).cos().powi(4);
         assert!((a.velocity(t) - expected).abs() < 1e-14);
     }
-    assert_eq!(a.velocity(10f64.sqrt() * std::f64::consts::PI / 4.0 + 1e-9), 0.0);
+    assert_eq!(
+        a.velocity(10f64.sqrt() * std::f64::consts::PI / 4.0 + 1e-9),
+        0.0
+    );
 }
 
 #[test]
-fn the_simulated_leading_edge_approaches_the_predicted_slope() {
+fn the_leading_edge_approaches_the_predicted_slope_in_both_solutions() {
     let t = tail(1.5, Some((ChainConfig::default(), 50, 12.0))).unwrap();
-    let sim = t.simulation.unwrap();
-    assert!(sim.smallest_velocity < 1e-290, "{:e}", sim.smallest_velocity);
-    // Sec. IV: the slope tends to -ln n slowly; far out it is within 6% of it, and steeper
-    // nearer the crest.
-    assert!((sim.fitted_slope - t.predicted_slope).abs() < 0.06 * t.predicted_slope.abs(), "{}", sim.fitted_slope);
-    assert!(t.wave.fitted_slope < sim.fitted_slope);
+    let sim = t.simulation.as_ref().unwrap();
+    for curve in [&t.wave, sim] {
+        assert!(
+            curve.smallest_velocity < 1e-290,
+            "{}: {:e}",
+            curve.source,
+            curve.smallest_velocity
+        );
+        // Sec. IV: the slope tends to -ln n slowly; near v = 1e-300 it is within 6% of it.
+        assert!(
+            (curve.fitted_slope - t.predicted_slope).abs() < 0.06 * t.predicted_slope.abs(),
+            "{}",
+            curve.fitted_slope
+        );
+        assert!(
+            curve.fitted_slope < t.predicted_slope,
+            "approached from below"
+        );
+    }
+    // Appendix A: ahead of the wave the simulation keeps relative accuracy, though fewer
+    // digits the further out (against the exact edge, accurate to ~1e-12 there).
+    let by_level = |level: f64| {
+        t.simulation_vs_exact
+            .iter()
+            .find(|c| c.level == level)
+            .unwrap()
+            .relative_difference
+            .abs()
+    };
+    assert!(by_level(1e-50) < 1e-4);
+    assert!(by_level(1e-100) < 1e-3);
+    assert!(by_level(1e-300) < 0.3);
+    assert!(by_level(1e-50) < by_level(1e-300));
 }

@@ -24,7 +24,16 @@ fn a_wrong_coefficient_is_caught() {
     c.v[3] = &c.v[3] + &Poly::monomial(rat(1, 48125), 10);
     let check = check_paper(&printed, &c).unwrap();
     assert!(!check.passed());
-    let bad: Vec<_> = check.tables.iter().flat_map(|t| t.rows.iter().filter(|r| !r.matches).map(move |r| (t.title.clone(), r.item.clone()))).collect();
+    let bad: Vec<_> = check
+        .tables
+        .iter()
+        .flat_map(|t| {
+            t.rows
+                .iter()
+                .filter(|r| !r.matches)
+                .map(move |r| (t.title.clone(), r.item.clone()))
+        })
+        .collect();
     // The V8 leading coefficient -1536/48125 becomes -1535/48125: one value, sign unchanged.
     assert_eq!(bad, [("V8".to_string(), "tau^10".to_string())]);
 }

@@ -16,8 +16,11 @@
 //! // Down to 1e-300, matching the spectral wave where both are accurate.
 //! assert!(*edge.ln_v.first().unwrap() <= -300.0 * std::f64::consts::LN_10);
 //! assert!(edge.overlap_error < 1e-9);
+//! // v(-10) is about 1e-192; the paper's Fig. 5 curve ln(-ln(v/100)) approaches slope -ln n.
 //! let ln_v = edge.ln_velocity_at(-10.0)?;
-//! assert!(ln_v < -500.0 && ln_v > -600.0);
+//! assert!((ln_v + 441.80).abs() < 0.01);
+//! let fig5 = edge.log_log(0.01)?;
+//! assert_eq!(fig5.len(), edge.t.len());
 //! # Ok::<(), solitary::error::Error>(())
 //! ```
 //!
@@ -43,45 +46,65 @@
 //! further out. The method:
 //!
 //! * **Start.** `t_0 < 0` is where the spectral `v` is [`EdgeOptions::start_fraction`] of
-//!   its peak. On `[t_0, t_0 + 1]` and a few nodes beyond (spacing
+//!   its peak (1% by default). On `[t_0, t_0 + 1]` and 15 nodes beyond (spacing
 //!   [`EdgeOptions::max_step`]), `l` is the logarithm of the spectral wave.
 //! * **Grid.** Outward from `t_0`, each step is `min(max_step, step / l'(t))`, so that `l`
-//!   changes by about [`EdgeOptions::step`] per step, with `l'(t)` estimated while marching as
-//!   `n l'(t + 1)` (the far-field relation above, from values already computed) and at least
-//!   the slope at the frontier (`l` is concave).
-//! * **Quadrature.** On each grid interval, `l` (for `R`) and `rho` (for `v`) are the degree-7
-//!   polynomials through the 8 nearest nodes, and `exp` of them is integrated by 8-point
-//!   Gauss–Legendre. With `l` changing by about 1 per interval, the rule's error for
-//!   `exp(polynomial)` is about `1e-18` relative; `l` itself is smooth on the scale of the
-//!   steps (`l^(k) ~ l (ln n)^k` far out, so interpolation is essentially exact there). The
-//!   sums run downward from the top end and stop once a term is `e^-42` of the total (the
-//!   terms fall geometrically from there).
+//!   changes by about [`EdgeOptions::step`] (2 by default) per step, with `l'(t)` estimated
+//!   while marching as `n l'(t + 1)` (the far-field relation above, from values already
+//!   computed) and at least the slope at the frontier (`l` is concave).
+//! * **Quadrature.** On each grid interval, `l` (for `R`) and `rho` (for `v`) are the
+//!   degree-11 polynomials through the 12 nearest nodes, and `exp` of them is integrated by
+//!   8-point Gauss–Legendre (partial intervals at the ends of the windows likewise). With
+//!   `l` changing by at most about 3 per interval the rule's relative error for
+//!   `exp(polynomial)` is below `1e-15`, and `1e-18` at the nominal 2. Far out `l` is smooth
+//!   on the scale of the steps (`l^(k) ~ l (ln n)^k` while the step is `2/l'`), so the
+//!   interpolation is essentially exact; near the start the default `max_step` follows the
+//!   spectral grid, which resolves `ln v` there. The sums run downward from the top end of
+//!   each window and stop once a term is `e^-42` of the largest (the terms fall
+//!   geometrically from there).
 //! * **Iteration.** The values further out (below the node being computed) enter only with
-//!   small weights, so the equations are solved by outward Gauss–Seidel sweeps: the first
-//!   sweep builds the grid and takes the frontier's tangent line as the first guess beyond
-//!   it; each later sweep recomputes every `rho` (once, when first needed) and every `l` from
-//!   the latest values, until `|change of ln v| / (1 + |ln v|)` is below
-//!   [`EdgeOptions::tolerance`] (typically 3 to 6 sweeps).
-//! * **Stop.** The report ends at the first node at or beyond [`EdgeOptions::depth`]; the grid
-//!   continues beyond it (until `ln v` is 60 below, or more than a delay further), so that no
-//!   reported value is affected by the end of the grid.
+//!   small weights, so the equations are solved by outward Gauss–Seidel sweeps. The first
+//!   sweep builds the grid, with the frontier's local parabola as the guess beyond it. Each
+//!   sweep computes every `rho` when first needed, and again as the frontier moves if
+//!   values beyond the frontier carry more than `e^-7` of it (near the start, where
+//!   windows a delay long still feel them), then every `l`. The sweeps are combined by
+//!   Anderson mixing (depth 4, plain sweeps below a change of `1e-13`) until no
+//!   `|change of ln v| / (1 + |ln v|)` exceeds [`EdgeOptions::tolerance`]: 5 or 6 sweeps
+//!   for `n` from 1.5 to 20, 11 at `n = 1.1`, 37 at 1.03 and 78 at 1.02, as the coupling to
+//!   the values beyond grows; at `n = 1.01` the sweeps stall (an [`Error::Numeric`]).
+//! * **Stop.** The report ends at the first node at or beyond [`EdgeOptions::depth`]; the
+//!   grid continues beyond it (until `ln v` is 60 lower, or more than a delay further), so
+//!   that no reported value is affected by the end of the grid.
 //!
 //! # Accuracy
 //!
-//! The problem amplifies relative errors outward: `delta l(t) ~ n delta l(t+1)`, while `l`
-//! itself grows by about `n` per delay, so the *relative* error of `ln v` is roughly
-//! preserved. An error `eps` in the spectral `v` at the start therefore becomes about
-//! `eps ln v / ln v(t_0)` in `v` far out. Starting near 1% of the peak (where the spectral
-//! relative error is about `1e-14`) keeps that near `1e-12` at `1e-300`; quadrature and
-//! round-off add about `1e-16 |ln v|` per delay. See the tests (`edge_tests.rs`) for the
-//! measured overlap with the spectral wave, step-halving convergence and the comparison with
-//! the simulated chain.
+//! The problem amplifies errors outward, `delta l(t) ~ n delta l(t+1)`, but `l` itself
+//! grows by about `n` per delay, so the *relative* error of `ln v` is roughly preserved: an
+//! error `eps` in the spectral `v` at the start becomes about `eps ln v / ln v(t_0)` in `v`
+//! far out. From 1% of the peak (spectral relative error about `1e-14`) that is about
+//! `1e-12` at `v = 1e-300`, which is what the tests measure: halving `step` or `max_step`
+//! changes `ln v` by at most `2e-12` there (starting at `1e-3` of the peak, `5e-12`), and
+//! the equations hold to `3e-13` when integrated independently. Where the spectral values
+//! are still accurate (down to `1e-7` of the peak) the two agree to `1e-9` relative and
+//! `2e-16` of the peak absolute, their own accuracy. The middle ball of a simulated
+//! 200-ball chain agrees to `1e-13` near the crest; far ahead the chain agrees only to its
+//! own integration error (ball 50 of 100 with tolerance `1e-14`: `1e-5`, `1e-2` and `1e-1`
+//! at `v = 1e-100, 1e-200, 1e-300`; ten to a hundred times less with `1e-15`).
+//!
+//! # What it shows (Sec. IV)
+//!
+//! At `n = 3/2` the local slope of the paper's Fig. 5 curve `ln(-ln(v/100))` is `-0.4766`,
+//! `-0.4430`, `-0.4250`, `-0.4195` at `t = -6, -8, -10, -11`, approaching `-ln(3/2) =
+//! -0.4055` like `1/|ln v|`. Sec. IV's form `ln v = ln(aA) + a|t| - A e^(a|t|) - C0|t| - C1`
+//! (`a = ln n`) fits with `A = 8.20122` (`36.511` at `n = 1.1`, `4.59839` at 2, `2.74123` at
+//! 3), the fitted value settling like `e^(-a|t|)`. Strictly, `A` is a function of period 1
+//! (the recursion for the correction `y` also has the solutions `n^t P(t)`): its modulation
+//! is below `1e-6` of `A` for `n <= 2` but `5e-4` at `n = 3`.
 //!
 //! # Cost
 //!
-//! About `|ln v| / step` nodes in the far field plus `1/max_step` per delay near the start,
-//! each costing a few dozen interval integrals; `n = 3/2` down to `1e-300` is a few
-//! milliseconds in a release build.
+//! About `|ln v| / step` nodes in the far field plus `1/max_step` per delay near the start;
+//! `n = 3/2` down to `1e-300` takes about 13 ms in a release build (426 nodes, 6 sweeps).
 
 mod march;
 mod quadrature;
@@ -99,8 +122,8 @@ const HALF_STENCIL: usize = 6;
 const GAUSS_POINTS: usize = 8;
 /// Beyond the reported end, the grid goes on until `ln v` is this much lower.
 const MARGIN: f64 = 60.0;
-/// The most grid nodes a request may need.
-const MAX_NODES: usize = 2_000_000;
+/// The most grid nodes a request may need (about `ln v = -1e5` at the default step).
+const MAX_NODES: usize = 50_000;
 
 /// How far out to go.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -119,9 +142,14 @@ pub struct EdgeOptions {
     pub depth: Depth,
     /// The march starts where the spectral `v` is this fraction of its peak, in
     /// `[1e-10, 0.5]`. Default `1e-2`: the spectral values there have a relative error of
-    /// about `1e-14`, and the overlap down to `1e-10` of the peak checks the march.
+    /// about `1e-14`, and the spectral wave stays accurate for long enough beyond to check
+    /// the march against it ([`Overlap`]). Much closer to the crest the sweeps need more
+    /// iterations (values further out weigh more); much further out the start data are less
+    /// accurate (`1e-4` of the peak costs a factor 3 at `1e-300`).
     pub start_fraction: f64,
-    /// The change of `ln v` per step, in `(0, 4]`. Default 1.
+    /// The change of `ln v` per step, in `(0, 4]`. Default 2 (8-point Gauss–Legendre is then
+    /// exact to about `1e-17` for the interval integrals; halving it changes `ln v` by about
+    /// `1e-12` at `v = 1e-300`).
     pub step: f64,
     /// The largest step in `t` (near the start, where `ln v` changes slowly), in
     /// `(0, 1/4]`. Default `None`: `min(1/16, 2/3 h)` with `h` the spectral grid's spacing,
@@ -135,7 +163,8 @@ pub struct EdgeOptions {
     /// Sweeps stop when no `ln v` changes by more than this times `1 + |ln v|`. Default
     /// `1e-14`.
     pub tolerance: f64,
-    /// Default 50.
+    /// Default 100: `n = 1.5` needs 6, `n = 1.1` 11, `n = 1.02` 78 (the values further out
+    /// weigh more as `n -> 1`, and at `n = 1.01` the sweeps stall near `1e-3`).
     pub max_sweeps: usize,
 }
 
@@ -144,11 +173,11 @@ impl Default for EdgeOptions {
         EdgeOptions {
             depth: Depth::LnVelocity(-300.0 * std::f64::consts::LN_10),
             start_fraction: 1e-2,
-            step: 1.0,
+            step: 2.0,
             max_step: None,
             overlap_floor: 1e-7,
             tolerance: 1e-14,
-            max_sweeps: 50,
+            max_sweeps: 100,
         }
     }
 }
@@ -234,6 +263,13 @@ impl Wave {
                     return Err(Error::InvalidInput(format!(
                         "the depth ln v = {target} must be a finite number below ln v at the \
                          start, {ln_start}"
+                    )));
+                }
+                // Far out every step lowers ln v by about `step`.
+                if (ln_start - target) / options.step > MAX_NODES as f64 {
+                    return Err(Error::InvalidInput(format!(
+                        "going down to ln v = {target} would need more than {MAX_NODES} \
+                         nodes; ask for less depth or a larger step"
                     )));
                 }
                 Stop::LnVelocity(target)
@@ -341,10 +377,42 @@ impl Wave {
 }
 
 impl Edge {
-    /// `ln v(t)` for `t` in `[end, start]`, from the degree-7 polynomial through the 8
+    /// `ln v(t)` for `t` in `[end, start]`, from the degree-11 polynomial through the 12
     /// nearest nodes (its error is far below that of the values themselves).
     pub fn ln_velocity_at(&self, t: f64) -> Result<f64> {
         interpolate(&self.t, &self.ln_v, t)
+    }
+
+    /// `d ln v / dt` at `t` in `[end, start]`, the derivative of the same interpolant.
+    pub fn ln_velocity_slope_at(&self, t: f64) -> Result<f64> {
+        interpolate_slope(&self.t, &self.ln_v, t)
+    }
+
+    /// `ln(-ln(c2 v))` at the nodes, the paper's Fig. 5 (`c2 = 1/100` there): as
+    /// `t -> -inf` it approaches `ln A - t ln n`. Fails unless `c2 > 0` and `c2 v < 1` at
+    /// every node.
+    pub fn log_log(&self, c2: f64) -> Result<Vec<f64>> {
+        if !(c2 > 0.0 && c2.is_finite()) {
+            return Err(Error::InvalidInput(format!(
+                "C2 must be a positive number, got {c2}"
+            )));
+        }
+        self.ln_v
+            .iter()
+            .map(|l| {
+                // ln(C2 v) as a sum, which stays finite far below the floating-point range.
+                let inner = -(c2.ln() + l);
+                if inner > 0.0 {
+                    Ok(inner.ln())
+                } else {
+                    Err(Error::InvalidInput(format!(
+                        "C2 v must stay below 1 on the edge, but C2 = {c2} gives ln(C2 v) = \
+                         {}",
+                        -inner
+                    )))
+                }
+            })
+            .collect()
     }
 
     /// `v(t) = exp(ln v(t))`; zero where that is below the floating-point range.
@@ -384,6 +452,14 @@ impl Edge {
 
 /// The local interpolant of `y` on the increasing nodes `x` at `at`.
 fn interpolate(x: &[f64], y: &[f64], at: f64) -> Result<f64> {
+    let (lo, width) = local_stencil(x, at)?;
+    let p = Interpolant::new(&x[lo..lo + width]);
+    Ok(p.eval(&y[lo..lo + width], at))
+}
+
+/// The first node and the number of nodes of the interpolant at `at`: `2q` around it,
+/// shifted inside at the ends.
+fn local_stencil(x: &[f64], at: f64) -> Result<(usize, usize)> {
     let len = x.len();
     if len == 0 || !(at >= x[0] && at <= x[len - 1]) {
         return Err(Error::InvalidInput(format!(
@@ -394,11 +470,15 @@ fn interpolate(x: &[f64], y: &[f64], at: f64) -> Result<f64> {
     }
     let width = (2 * HALF_STENCIL).min(len);
     let above = x.partition_point(|&s| s <= at).clamp(1, len);
-    let lo = above
-        .saturating_sub(HALF_STENCIL)
-        .min(len - width);
+    let lo = above.saturating_sub(HALF_STENCIL).min(len - width);
+    Ok((lo, width))
+}
+
+/// The derivative of the same local interpolant as [`interpolate`].
+fn interpolate_slope(x: &[f64], y: &[f64], at: f64) -> Result<f64> {
+    let (lo, width) = local_stencil(x, at)?;
     let p = Interpolant::new(&x[lo..lo + width]);
-    Ok(p.eval(&y[lo..lo + width], at))
+    Ok(p.slope(&y[lo..lo + width], at))
 }
 
 fn validate(options: &EdgeOptions) -> Result<()> {
@@ -411,7 +491,10 @@ fn validate(options: &EdgeOptions) -> Result<()> {
         ));
     }
     if !(o.step > 0.0 && o.step <= 4.0) {
-        return bad(format!("the step in ln v must lie in (0, 4], got {}", o.step));
+        return bad(format!(
+            "the step in ln v must lie in (0, 4], got {}",
+            o.step
+        ));
     }
     if let Some(h) = o.max_step
         && !(h > 0.0 && h <= 0.25)

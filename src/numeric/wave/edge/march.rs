@@ -19,19 +19,14 @@ const CUT: f64 = 42.0;
 /// `t + 1`); otherwise a value computed a delay ahead of the frontier would lag by a sweep.
 const FUZZY: f64 = 7.0;
 
+/// A fuzzy `rho[j]` is recomputed once the frontier has moved this many nodes.
+const LAG: usize = 3;
+
 /// Differences kept by the Anderson mixing of the sweeps.
 const MIXING_DEPTH: usize = 4;
-/// Below this change the sweeps are no longer mixed.
-const MIXING_FLOOR: f64 = 1e-10;
-
-pub(crate) static COUNT_RHO: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub(crate) static COUNT_L: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub(crate) static COUNT_R: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub(crate) static COUNT_T: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub(crate) fn counts() -> (usize, usize, usize, usize) {
-    use std::sync::atomic::Ordering::Relaxed;
-    (COUNT_RHO.swap(0, Relaxed), COUNT_L.swap(0, Relaxed), COUNT_R.swap(0, Relaxed), COUNT_T.swap(0, Relaxed))
-}
+/// Below this change the sweeps are no longer mixed (the mixing would only stir up
+/// round-off; plain sweeps converge fast enough from there, except very near `n = 1`).
+const MIXING_FLOOR: f64 = 1e-13;
 
 /// `rho[j]` has not been computed in any sweep.
 const NEVER: u32 = u32::MAX;
@@ -163,7 +158,6 @@ pub(super) fn solve(setup: &Setup) -> Result<Solution> {
             )));
         }
         sweeps += 1;
-        if std::env::var("EDGE_DEBUG").is_ok() { eprintln!("before sweep {sweeps}: {:?}", counts()); }
         march.sweep()?;
         let image = scaled(&march.l[first..]);
         let change = image[..checked]
@@ -171,11 +165,6 @@ pub(super) fn solve(setup: &Setup) -> Result<Solution> {
             .zip(&x[..checked])
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        if std::env::var("EDGE_DEBUG").is_ok() {
-            let (mut worst, mut at) = (0.0, 0);
-            for i in 0..checked { let c = (image[i] - x[i]).abs(); if c > worst { worst = c; at = i; } }
-            eprintln!("sweep {sweeps} change {change:e} at {} t {:.3} l {:.3}", first + at, march.t[first + at], march.l[first + at]);
-        }
         if change <= setup.tolerance {
             break change;
         }
@@ -254,9 +243,7 @@ impl March {
             self.frontier = k;
             // Everything beyond the frontier is only a guess, refreshed from each new value.
             let (slope, curvature) = self.frontier_shape();
-            if std::env::var("EDGE_DEBUG").is_ok() { eprintln!("front k {k} t {:.5} l {value:.6} slope {slope:.4} curv {curvature:.4} len {}", self.t[k], self.t.len()); }
             for j in k + 1..self.t.len() {
-            COUNT_T.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let dt = self.t[j] - self.t[k];
                 self.set_l(j, value + dt * (slope + 0.5 * curvature * dt));
             }
@@ -438,25 +425,22 @@ impl March {
         } else {
             0.0
         };
-        let slope = if slope.is_finite() { slope.max(0.0) } else { 0.0 };
+        let slope = if slope.is_finite() {
+            slope.max(0.0)
+        } else {
+            0.0
+        };
         (slope, curvature)
     }
 
     /// The weights that interpolate interval `m`'s stencil at the Gauss points of `[a, b]`.
     fn make_basis(&self, m: usize, a: f64, b: f64) -> Basis {
-        COUNT_L.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let (lo, hi) = self.stencil(m);
         let p = Interpolant::new(&self.t[lo..=hi]);
         let width = hi + 1 - lo;
-        let mut weights = Vec::with_capacity(self.gauss.nodes.len() * width);
-        let mut unit = vec![0.0; width];
-        for x in &self.gauss.nodes {
-            let at = 0.5 * (a + b) + 0.5 * (b - a) * x;
-            for i in 0..width {
-                unit[i] = 1.0;
-                weights.push(p.eval(&unit, at));
-                unit[i] = 0.0;
-            }
+        let mut weights = vec![0.0; self.gauss.nodes.len() * width];
+        for (x, row) in self.gauss.nodes.iter().zip(weights.chunks_exact_mut(width)) {
+            p.basis_at(0.5 * (a + b) + 0.5 * (b - a) * x, row);
         }
         Basis {
             lo,
@@ -530,15 +514,8 @@ impl March {
         Ok(self.cache_l[m].value)
     }
 
-    /// `ln int exp(n rho)` over interval `m`, cached; `strict` as for [`March::ensure_rho`].
-    fn interval_rho(&mut self, m: usize, strict: bool) -> Result<f64> {
-        if self.growing {
-            self.ensure_len(m + self.q + 1)?;
-        }
-        let (lo, hi) = self.stencil(m);
-        for j in lo..=hi {
-            self.ensure_rho(j, strict)?;
-        }
+    /// `ln int exp(n rho)` over interval `m`, cached (its stencil's `rho` must be current).
+    fn interval_rho(&mut self, m: usize) -> f64 {
         if self.cache_rho[m].dirty {
             let value = self.whole_interval(m, true);
             self.cache_rho[m] = Cached {
@@ -546,7 +523,7 @@ impl March {
                 dirty: false,
             };
         }
-        Ok(self.cache_rho[m].value)
+        self.cache_rho[m].value
     }
 
     /// `rho[j]` up to date: computed once for good on the spectral nodes; elsewhere once per
@@ -557,7 +534,7 @@ impl March {
             self.rho_sweep[j] == FINAL
         } else {
             self.rho_sweep[j] == self.sweep
-                && !(strict && self.rho_fuzzy[j] && self.rho_front[j] != self.frontier)
+                && !(strict && self.rho_fuzzy[j] && self.rho_front[j] + LAG <= self.frontier)
         };
         if !done {
             let (value, fuzzy) = self.compute_rho(j)?;
@@ -573,7 +550,6 @@ impl March {
     /// whether the intervals whose interpolants reach beyond the frontier carry more than
     /// `e^-FUZZY` of it.
     fn compute_rho(&mut self, j: usize) -> Result<(f64, bool)> {
-        COUNT_RHO.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let top = self.t[j] + 1.0;
         let i = self.interval_of(top)?;
         self.ensure_len(i + self.q + 1)?;
@@ -587,7 +563,6 @@ impl March {
         }
         for m in i + 1..j {
             let term = self.interval_l(m)?;
-            COUNT_T.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             sum.add(term);
             if m >= uncertain_from {
                 uncertain.add(term);
@@ -605,6 +580,9 @@ impl March {
         let bottom = self.t[k] - 1.0;
         let mut sum = LogSum::new();
         let mut last_term = f64::INFINITY;
+        // Stencils move down one node per interval: `rho` is brought up to date on the nodes
+        // `..=ensured` only once per call.
+        let mut ensured: Option<usize> = None;
         let mut m = k;
         loop {
             self.ensure_len(m + 2)?;
@@ -614,22 +592,24 @@ impl March {
                 sum.add(self.tail_beyond(bottom)?);
                 break;
             }
+            self.ensure_len(m + self.q + 1)?;
+            let (lo, hi) = self.stencil(m);
+            // Only the leading terms need rho refreshed as the frontier moves.
+            let strict = !sum.negligible(last_term, FUZZY);
+            let from = match ensured {
+                Some(e) if e >= lo => e + 1,
+                _ => lo,
+            };
+            for j in from..=hi {
+                self.ensure_rho(j, strict)?;
+            }
+            ensured = Some(ensured.map_or(hi, |e| e.max(hi)));
             if self.t[m + 1] <= bottom {
-                self.ensure_len(m + self.q + 1)?;
-                let (lo, hi) = self.stencil(m);
-                let strict = !sum.negligible(last_term, FUZZY);
-                for j in lo..=hi {
-                    self.ensure_rho(j, strict)?;
-                }
                 sum.add(self.bottom_part(k, m, bottom));
                 break;
             }
-            // Only the leading terms need rho refreshed as the frontier moves.
-            let strict = !sum.negligible(last_term, FUZZY);
-            let term = self.interval_rho(m, strict)?;
+            let term = self.interval_rho(m);
             last_term = term;
-            COUNT_T.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            if !term.is_finite() { let (lo, hi) = self.stencil(m); eprintln!("k {k} m {m} len {} term {term} rho {:?} t {:?} growing {}", self.t.len(), &self.rho[lo..=hi], &self.t[lo..=hi], self.growing); }
             sum.add(term);
             if self.t[m] <= -0.5 && sum.negligible(term, CUT) {
                 break;

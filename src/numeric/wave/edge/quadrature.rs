@@ -41,6 +41,7 @@ impl Gauss {
     }
 
     /// `ln int_a^b exp(f(x)) dx` for `a < b`, with `f` evaluated at the mapped nodes.
+    #[cfg(test)]
     pub(super) fn ln_integral(&self, a: f64, b: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
         let half = 0.5 * (b - a);
         let mid = 0.5 * (a + b);
@@ -134,38 +135,60 @@ impl Interpolant {
         Interpolant { len, x: nodes, w }
     }
 
+    /// The Lagrange basis polynomials at `at` (so that the interpolant is `sum out[i] y[i]`).
+    pub(super) fn basis_at(&self, at: f64, out: &mut [f64]) {
+        let out = &mut out[..self.len];
+        if let Some(j) = self.x[..self.len].iter().position(|&x| x == at) {
+            out.fill(0.0);
+            out[j] = 1.0;
+            return;
+        }
+        let mut den = 0.0;
+        for (j, o) in out.iter_mut().enumerate() {
+            *o = self.w[j] / (at - self.x[j]);
+            den += *o;
+        }
+        out.iter_mut().for_each(|o| *o /= den);
+    }
+
     /// The interpolant of the values `y` (one per node) at `at`.
     pub(super) fn eval(&self, y: &[f64], at: f64) -> f64 {
         let mut num = 0.0;
         let mut den = 0.0;
-        for j in 0..self.len {
-            let d = at - self.x[j];
+        for ((&x, &w), &y) in self.x[..self.len].iter().zip(&self.w).zip(y) {
+            let d = at - x;
             if d == 0.0 {
-                return y[j];
+                return y;
             }
-            let c = self.w[j] / d;
-            num += c * y[j];
+            let c = w / d;
+            num += c * y;
             den += c;
         }
         num / den
     }
 
-    /// The derivative of the interpolant at `at` (a node is nudged off by `1e-9` of the
-    /// stencil's width; this is only used to choose steps).
+    /// The derivative of the interpolant at `at`.
     pub(super) fn slope(&self, y: &[f64], at: f64) -> f64 {
-        let spread = (self.x[0] - self.x[self.len.saturating_sub(1)]).abs();
-        let at = if self.x[..self.len].contains(&at) {
-            at + 1e-9 * spread
-        } else {
-            at
-        };
+        let (x, w) = (&self.x[..self.len], &self.w[..self.len]);
+        let y = &y[..self.len];
+        if let Some(j) = x.iter().position(|&x| x == at) {
+            // At a node: p'(x_j) = sum_i (w_i / w_j) (y_i - y_j) / (x_j - x_i).
+            return x
+                .iter()
+                .zip(w)
+                .zip(y)
+                .enumerate()
+                .filter(|(i, _)| *i != j)
+                .map(|(_, ((&xi, &wi), &yi))| wi / w[j] * (yi - y[j]) / (x[j] - xi))
+                .sum();
+        }
         let p = self.eval(y, at);
         let mut num = 0.0;
         let mut den = 0.0;
-        for j in 0..self.len {
-            let d = at - self.x[j];
-            let c = self.w[j] / d;
-            num += c * (p - y[j]) / d;
+        for ((&x, &w), &y) in x.iter().zip(w).zip(y) {
+            let d = at - x;
+            let c = w / d;
+            num += c * (p - y) / d;
             den += c;
         }
         num / den
@@ -188,7 +211,11 @@ mod tests {
                 .zip(&g.ln_weights)
                 .map(|(x, w)| w.exp() * x.powi(k))
                 .sum();
-            let exact = if k % 2 == 0 { 2.0 / (k as f64 + 1.0) } else { 0.0 };
+            let exact = if k % 2 == 0 {
+                2.0 / (k as f64 + 1.0)
+            } else {
+                0.0
+            };
             assert!((integral - exact).abs() < 1e-15, "x^{k}: {integral}");
         }
         // exp(x) over [0, 3] in log form, and far below the floating-point range.
@@ -212,6 +239,11 @@ mod tests {
         let p = Interpolant::new(&x);
         assert!((p.eval(&y, 0.7) - (1.0 - 1.4 + 0.7f64.powi(4))).abs() < 1e-14);
         assert_eq!(p.eval(&y, 0.5), y[2]);
-        assert!((p.slope(&y, 0.7) - (-2.0 + 4.0 * 0.7f64.powi(3))).abs() < 1e-8);
+        assert!((p.slope(&y, 0.7) - (-2.0 + 4.0 * 0.7f64.powi(3))).abs() < 1e-13);
+        assert!((p.slope(&y, 0.9) - (-2.0 + 4.0 * 0.9f64.powi(3))).abs() < 1e-13);
+        let mut basis = [0.0; 5];
+        p.basis_at(0.7, &mut basis);
+        let sum: f64 = basis.iter().zip(&y).map(|(b, y)| b * y).sum();
+        assert!((sum - p.eval(&y, 0.7)).abs() < 1e-15);
     }
 }

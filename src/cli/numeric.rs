@@ -437,6 +437,22 @@ pub fn tail(a: TailArgs) -> Result<Outcome> {
                 );
             }
         }
+        if !t.deep.is_empty() {
+            let _ = writeln!(
+                s,
+                "  exact edge far below the floating-point range, slope over one delay:"
+            );
+            for d in &t.deep {
+                let _ = writeln!(
+                    s,
+                    "    ln v = {:.0} (v ~ 1e{:.0}, t = {:.2}): local slope {:.5}",
+                    d.ln_v,
+                    d.ln_v / std::f64::consts::LN_10,
+                    d.t,
+                    d.slope
+                );
+            }
+        }
         s
     };
     emit(&text, None)?;

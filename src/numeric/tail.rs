@@ -19,6 +19,12 @@ pub const C2: f64 = 0.01;
 const SMALLEST_NORMAL: f64 = 1e-300;
 /// Levels at which the simulation is compared with the exact edge.
 pub const COMPARISON_LEVELS: [f64; 4] = [1e-50, 1e-100, 1e-200, 1e-300];
+/// Depths `ln v` (far below the floating-point range) at which the exact edge's local slope
+/// is reported, to show whether it tends to `-ln n`.
+pub const DEEP_LN_VELOCITIES: [f64; 4] = [-1e2, -1e3, -1e4, -3e4];
+const DEEP_MARGIN: f64 = 1.1;
+/// The deepest march [`tail`] asks for (the edge's node budget allows about `-1e5`).
+const DEEPEST_MARCH: f64 = -9e4;
 
 /// `(t, ln(-ln(C2 v(t))))` samples, increasing in `t`, and the slope fitted at the far end.
 #[derive(Clone, Debug, Serialize)]
@@ -43,6 +49,15 @@ pub struct Comparison {
     pub relative_difference: f64,
 }
 
+/// The slope of `ln(-ln(C2 v))` over the delay `[t - 1, t]` of the exact edge.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct LocalSlope {
+    /// Where `ln v` reaches the requested depth.
+    pub t: f64,
+    pub ln_v: f64,
+    pub slope: f64,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Tail {
     pub n: f64,
@@ -52,6 +67,9 @@ pub struct Tail {
     pub wave: TailCurve,
     pub simulation: Option<TailCurve>,
     pub simulation_vs_exact: Vec<Comparison>,
+    /// The fitted slope at `1e-300` is still a pre-asymptotic value; these show it tending
+    /// to the prediction far deeper (at [`DEEP_LN_VELOCITIES`]).
+    pub deep: Vec<LocalSlope>,
 }
 
 fn log_log(ln_v: f64) -> Option<f64> {
@@ -96,6 +114,40 @@ fn curve(source: &'static str, samples: Vec<(f64, f64)>, fit_width: f64) -> Resu
         t: pts.iter().map(|p| p.0).collect(),
         log_log: pts.iter().map(|p| p.1).collect(),
     })
+}
+
+/// Local slopes of the exact edge one delay wide, ending where `ln v` first reaches each of
+/// `depths` (decreasing).
+pub fn local_slopes(n: f64, depths: &[f64]) -> Result<Vec<LocalSlope>> {
+    let Some(&deepest) = depths.iter().min_by(|a, b| a.total_cmp(b)) else {
+        return Ok(Vec::new());
+    };
+    let edge = solve(n)?.leading_edge(&EdgeOptions {
+        // More than one delay further (ln v(t - 1) is about n ln v(t)), so that every window
+        // lies inside the march.
+        depth: Depth::LnVelocity(DEEP_MARGIN * n * deepest),
+        ..EdgeOptions::default()
+    })?;
+    let at = |t: f64| -> Result<f64> {
+        log_log(edge.ln_velocity_at(t)?)
+            .ok_or_else(|| Error::Numeric(format!("the edge at t = {t} is above 1/C2")))
+    };
+    depths
+        .iter()
+        .map(|&depth| {
+            // The march's nodes run outward (decreasing t), with ln v decreasing.
+            let i =
+                edge.ln_v.iter().rposition(|&l| l <= depth).ok_or_else(|| {
+                    Error::Numeric(format!("the edge did not reach ln v = {depth}"))
+                })?;
+            let t = edge.t[i];
+            Ok(LocalSlope {
+                t,
+                ln_v: edge.ln_v[i],
+                slope: at(t)? - at(t - 1.0)?,
+            })
+        })
+        .collect()
 }
 
 /// The tail at exponent `n` from the exact wave down to `1e-300` and, if `chain` is given,
@@ -169,5 +221,12 @@ pub fn tail(n: f64, chain: Option<(ChainConfig, usize, f64)>) -> Result<Tail> {
         wave: wave_curve,
         simulation,
         simulation_vs_exact,
+        deep: local_slopes(
+            n,
+            &DEEP_LN_VELOCITIES
+                .into_iter()
+                .filter(|d| DEEP_MARGIN * n * d >= DEEPEST_MARCH)
+                .collect::<Vec<_>>(),
+        )?,
     })
 }

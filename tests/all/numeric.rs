@@ -4,7 +4,7 @@ use solitary::coefficients::compute;
 use solitary::numeric::chain::ChainConfig;
 use solitary::numeric::eval::Formula;
 use solitary::numeric::nesterenko::Nesterenko;
-use solitary::numeric::tail::tail;
+use solitary::numeric::tail::{local_slopes, tail};
 use solitary::numeric::validate::{SWEEP_E, sweep, validate};
 use solitary::numeric::wave::solve;
 use solitary::param::Parameterization;
@@ -121,4 +121,21 @@ fn the_leading_edge_approaches_the_predicted_slope_in_both_solutions() {
     assert!(by_level(1e-100) < 1e-3);
     assert!(by_level(1e-300) < 0.3);
     assert!(by_level(1e-50) < by_level(1e-300));
+    // Far below the floating-point range the local slope closes in on -ln n, monotonically,
+    // its gap shrinking roughly like 1 / ln|ln v|'s slow correction.
+    let gaps: Vec<f64> = t.deep.iter().map(|d| d.slope - t.predicted_slope).collect();
+    assert_eq!(gaps.len(), 4);
+    assert!(gaps.windows(2).all(|w| w[1].abs() < w[0].abs()), "{gaps:?}");
+    assert!(gaps.iter().all(|g| *g < 0.0), "{gaps:?}");
+    assert!(gaps[3].abs() < 1e-3, "{gaps:?}");
+}
+
+#[test]
+fn the_far_edge_slope_is_minus_ln_n_at_other_exponents() {
+    for n in [1.1, 3.0] {
+        let deep = local_slopes(n, &[-1e3, -1e4]).unwrap();
+        assert!(deep[0].ln_v <= -1e3 && deep[0].ln_v > -1e3 - 10.0);
+        let gap = (deep[1].slope + f64::ln(n)) / f64::ln(n);
+        assert!(gap < 0.0 && gap.abs() < 0.015, "n = {n}: {gap}");
+    }
 }

@@ -6,6 +6,7 @@
 //! products cheap: they become a single integer convolution (see [`crate::exact::mul_dense`]).
 
 use std::ops::{Add, Mul, Neg, Sub};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::exact::{Den, Int, One, Rat, Signed, Zero, lcm, mul_dense, ratio};
 
@@ -283,33 +284,43 @@ impl Poly {
             .map(|(_, a, b)| a.len() + b.len() - 1)
             .max()
             .unwrap_or(0);
+        let accumulate = |num: &mut Vec<Int>, (w, a, b): &(i64, &Poly, &Poly)| {
+            let fa = la.quotient(&a.den) * Int::from(*w);
+            let fb = lb.quotient(&b.den);
+            let f = fa * fb;
+            for (acc, c) in num.iter_mut().zip(raw_product(a, b)) {
+                if !c.is_zero() {
+                    *acc += c * &f;
+                }
+            }
+        };
         let partial = |part: &[(i64, &Poly, &Poly)]| -> Vec<Int> {
             let mut num = vec![Int::zero(); len];
-            for (w, a, b) in part {
-                let fa = la.quotient(&a.den) * Int::from(*w);
-                let fb = lb.quotient(&b.den);
-                let f = fa * fb;
-                for (acc, c) in num.iter_mut().zip(raw_product(a, b)) {
-                    if !c.is_zero() {
-                        *acc += c * &f;
-                    }
-                }
+            for term in part {
+                accumulate(&mut num, term);
             }
             num
         };
         let work: usize = terms.iter().map(|(_, a, b)| a.len() * b.len()).sum();
         let threads = worker_threads().min(terms.len());
         let num = if threads > 1 && work >= PARALLEL_WORK {
-            // Interleave the terms so each thread gets a similar mix of sizes.
-            let parts: Vec<Vec<(i64, &Poly, &Poly)>> = (0..threads)
-                .map(|t| terms.iter().skip(t).step_by(threads).copied().collect())
-                .collect();
+            // Largest products first, each taken by whichever thread is free: the sizes
+            // differ by orders of magnitude, so a fixed split leaves one thread idle.
+            let mut order: Vec<usize> = (0..terms.len()).collect();
+            order.sort_by_key(|&i| std::cmp::Reverse(terms[i].1.len() * terms[i].2.len()));
+            let next = AtomicUsize::new(0);
+            let worker = || {
+                let mut num = vec![Int::zero(); len];
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&t) = order.get(i) else { break };
+                    accumulate(&mut num, &terms[t]);
+                }
+                num
+            };
             let sums: Vec<Vec<Int>> = std::thread::scope(|scope| {
-                let handles: Vec<_> = parts[1..]
-                    .iter()
-                    .map(|p| scope.spawn(|| partial(p)))
-                    .collect();
-                let mut out = vec![partial(&parts[0])];
+                let handles: Vec<_> = (1..threads).map(|_| scope.spawn(worker)).collect();
+                let mut out = vec![worker()];
                 out.extend(
                     handles
                         .into_iter()
@@ -417,6 +428,45 @@ mod tests {
         assert_eq!(a.numerators(), &[Int::from(-3), Int::from(2)]);
         assert_eq!(a.denominator(), &Int::from(4));
         assert_eq!(a, p(&[(-3, 4), (1, 2)]));
+    }
+
+    #[test]
+    fn a_large_convolution_is_the_sum_of_its_products() {
+        // Enough work for the threaded path, with sizes and denominators that differ per term.
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) as i64
+        };
+        let mut random_poly = |len: usize| {
+            let coeffs: Vec<Rat> = (0..len)
+                .map(|_| rat(next() % 100_003 - 50_000, 1 + next() % 720))
+                .collect();
+            Poly::from_coeffs(&coeffs)
+        };
+        let terms: Vec<(i64, Poly, Poly)> = (0..12)
+            .map(|i| {
+                (
+                    i as i64 - 5,
+                    random_poly(8 + 9 * i),
+                    random_poly(70 - 5 * i),
+                )
+            })
+            .collect();
+        assert!(
+            terms
+                .iter()
+                .map(|(_, a, b)| a.len() * b.len())
+                .sum::<usize>()
+                >= PARALLEL_WORK
+        );
+        let fast = Poly::convolution(terms.iter().map(|(w, a, b)| (*w, a, b)));
+        let slow = terms.iter().fold(Poly::zero(), |acc, (w, a, b)| {
+            &acc + &(&(a * b) * &Poly::constant(rat(*w, 1)))
+        });
+        assert_eq!(fast, slow);
     }
 
     #[test]

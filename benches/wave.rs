@@ -3,11 +3,12 @@
 //! Each case is solved repeatedly (at least 5 times and for at least half a second) after one
 //! warm-up solve; the median and the minimum wall time are printed with the iterations, the
 //! grid and the residuals of the last solve. The plain (unaccelerated) iteration is timed
-//! too, to show what Anderson mixing buys. A second table lists what the solves found.
+//! too, to show what Anderson mixing buys. A second table lists what the solves found, and a
+//! third times the leading edge's march in log space (`Wave::leading_edge`) to a few depths.
 
 use std::time::{Duration, Instant};
 
-use solitary::numeric::wave::{self, Acceleration, Options};
+use solitary::numeric::wave::{self, Acceleration, Depth, EdgeOptions, Options};
 
 fn main() {
     println!(
@@ -53,6 +54,39 @@ fn main() {
             grid.length,
         );
     }
+    println!(
+        "\n{:>5} {:>12} {:>10} {:>10} {:>7}",
+        "n", "edge to v =", "median ms", "min ms", "nodes"
+    );
+    for (n, decades) in [(1.5, 300.0), (1.5, 13_000.0), (3.0, 4_300.0)] {
+        if let Err(e) = bench_edge(n, decades) {
+            println!("{n:>5} failed: {e}");
+        }
+    }
+}
+
+fn bench_edge(n: f64, decades: f64) -> solitary::error::Result<()> {
+    let wave = wave::solve(n)?;
+    let options = EdgeOptions {
+        depth: Depth::LnVelocity(-decades * std::f64::consts::LN_10),
+        ..EdgeOptions::default()
+    };
+    let mut times = Vec::new();
+    let mut nodes = 0;
+    let started = Instant::now();
+    while times.len() < 5 || started.elapsed() < Duration::from_millis(500) {
+        let t = Instant::now();
+        nodes = wave.leading_edge(&options)?.t.len();
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "{n:>5} {:>12} {:>10.2} {:>10.2} {nodes:>7}",
+        format!("1e-{decades}"),
+        times[times.len() / 2],
+        times[0]
+    );
+    Ok(())
 }
 
 fn bench(n: f64, options: &Options) -> solitary::error::Result<wave::Wave> {

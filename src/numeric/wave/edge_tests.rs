@@ -474,21 +474,3 @@ fn several_exponents_far_below_the_floating_point_range() {
         assert!((slope + a).abs() < 4e-3, "n = {n}: {slope}");
     }
 }
-
-/// Heavier (timing, meaningful in a release build): n = 3/2 down to 1e-300.
-#[test]
-#[ignore]
-fn three_halves_to_1e_minus_300_is_fast() {
-    let w = solve(1.5).unwrap();
-    let mut best = f64::INFINITY;
-    for _ in 0..5 {
-        let clock = std::time::Instant::now();
-        let e = w.leading_edge(&EdgeOptions::default()).unwrap();
-        best = best.min(clock.elapsed().as_secs_f64());
-        assert!(e.ln_v[0] <= decades(300.0));
-    }
-    println!("n = 1.5 to 1e-300: {:.1} ms", 1e3 * best);
-    if !cfg!(debug_assertions) {
-        assert!(best < 0.05, "{best} s");
-    }
-}

@@ -71,15 +71,11 @@ fn bench_edge(n: f64, decades: f64) -> solitary::error::Result<()> {
         depth: Depth::LnVelocity(-decades * std::f64::consts::LN_10),
         ..EdgeOptions::default()
     };
-    let mut times = Vec::new();
     let mut nodes = 0;
-    let started = Instant::now();
-    while times.len() < 5 || started.elapsed() < Duration::from_millis(500) {
-        let t = Instant::now();
+    let times = repeatedly(|| {
         nodes = wave.leading_edge(&options)?.t.len();
-        times.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    times.sort_by(f64::total_cmp);
+        Ok(())
+    })?;
     println!(
         "{n:>5} {:>12} {:>10.2} {:>10.2} {nodes:>7}",
         format!("1e-{decades}"),
@@ -91,14 +87,10 @@ fn bench_edge(n: f64, decades: f64) -> solitary::error::Result<()> {
 
 fn bench(n: f64, options: &Options) -> solitary::error::Result<wave::Wave> {
     let mut wave = wave::solve_with(n, options)?;
-    let mut times = Vec::new();
-    let started = Instant::now();
-    while times.len() < 5 || started.elapsed() < Duration::from_millis(500) {
-        let t = Instant::now();
+    let times = repeatedly(|| {
         wave = wave::solve_with(n, options)?;
-        times.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    times.sort_by(f64::total_cmp);
+        Ok(())
+    })?;
     let label = match options.acceleration {
         Acceleration::Plain => "plain".to_string(),
         Acceleration::Anderson(depth) => format!("anderson({depth})"),
@@ -113,4 +105,19 @@ fn bench(n: f64, options: &Options) -> solitary::error::Result<wave::Wave> {
         wave.residual().equation,
     );
     Ok(wave)
+}
+
+/// Wall times in ms of at least 5 runs and half a second of `f`, sorted.
+fn repeatedly(
+    mut f: impl FnMut() -> solitary::error::Result<()>,
+) -> solitary::error::Result<Vec<f64>> {
+    let mut times = Vec::new();
+    let started = Instant::now();
+    while times.len() < 5 || started.elapsed() < Duration::from_millis(500) {
+        let t = Instant::now();
+        f()?;
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times)
 }

@@ -270,7 +270,7 @@ impl Poly {
     /// convolution per term over the common denominator `lcm(den a_k) lcm(den b_k)`, reduced
     /// once at the end.
     pub fn convolution<'a>(terms: impl IntoIterator<Item = (i64, &'a Poly, &'a Poly)>) -> Poly {
-        let terms: Vec<_> = terms
+        let mut terms: Vec<_> = terms
             .into_iter()
             .filter(|(w, a, b)| *w != 0 && !a.is_zero() && !b.is_zero())
             .collect();
@@ -294,30 +294,26 @@ impl Poly {
                 }
             }
         };
-        let partial = |part: &[(i64, &Poly, &Poly)]| -> Vec<Int> {
+        let work: usize = terms.iter().map(|(_, a, b)| a.len() * b.len()).sum();
+        let threads = if work >= PARALLEL_WORK {
+            worker_threads().min(terms.len())
+        } else {
+            1
+        };
+        // Largest products first, each taken by whichever thread is free: the sizes differ
+        // by orders of magnitude, so a fixed split leaves one thread idle.
+        if threads > 1 {
+            terms.sort_by_key(|(_, a, b)| std::cmp::Reverse(a.len() * b.len()));
+        }
+        let next = AtomicUsize::new(0);
+        let worker = || {
             let mut num = vec![Int::zero(); len];
-            for term in part {
+            while let Some(term) = terms.get(next.fetch_add(1, Ordering::Relaxed)) {
                 accumulate(&mut num, term);
             }
             num
         };
-        let work: usize = terms.iter().map(|(_, a, b)| a.len() * b.len()).sum();
-        let threads = worker_threads().min(terms.len());
-        let num = if threads > 1 && work >= PARALLEL_WORK {
-            // Largest products first, each taken by whichever thread is free: the sizes
-            // differ by orders of magnitude, so a fixed split leaves one thread idle.
-            let mut order: Vec<usize> = (0..terms.len()).collect();
-            order.sort_by_key(|&i| std::cmp::Reverse(terms[i].1.len() * terms[i].2.len()));
-            let next = AtomicUsize::new(0);
-            let worker = || {
-                let mut num = vec![Int::zero(); len];
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(&t) = order.get(i) else { break };
-                    accumulate(&mut num, &terms[t]);
-                }
-                num
-            };
+        let num = if threads > 1 {
             let sums: Vec<Vec<Int>> = std::thread::scope(|scope| {
                 let handles: Vec<_> = (1..threads).map(|_| scope.spawn(worker)).collect();
                 let mut out = vec![worker()];
@@ -337,7 +333,7 @@ impl Poly {
             }
             total
         } else {
-            partial(&terms)
+            worker()
         };
         Poly::reduced(num, la.mul(&lb))
     }

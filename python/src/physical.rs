@@ -56,7 +56,7 @@ fn quantity(
 /// digits : int
 ///     Significant digits of the constants (1 to 1000): up to about 15 from the
 ///     double-precision wave, beyond from the multiprecision wave (about 0.6 s at 30 digits,
-///     2 s at 50, growing like the cube of the digits; n from 1.02 to 20).
+///     2 s at 50, growing like the cube of the digits; n from 1.01 to 20).
 /// force : bool
 ///     Allow more than 50 digits.
 ///

@@ -222,7 +222,7 @@ impl Sample {
 /// ----------
 /// n : float
 ///     The force exponent, n > 1 (the default tolerance is met for n from 1.001 to 50). With
-///     ``digits``: from 1.02 to 20, taken exactly as given (a ``Decimal``, a ``Fraction`` or
+///     ``digits``: from 1.01 to 20, taken exactly as given (a ``Decimal``, a ``Fraction`` or
 ///     a decimal string such as ``"1.02"``, 51/50, as ``solitary wave --n 1.02`` reads it;
 ///     a float is its binary value).
 /// delay : float, optional

@@ -91,7 +91,7 @@ def test_the_exponent_is_taken_exactly():
     (lambda: solitary.wave(1.5, digits=-3), "non-negative"),
     (lambda: solitary.wave(1.5, digits=10, reach=7.0), "reach must be from 0 to 6"),
     (lambda: solitary.wave(1.5, digits=10, delay=2.0), "no delay or peak"),
-    (lambda: solitary.wave(1.01, digits=10), "1.02"),
+    (lambda: solitary.wave(1.005, digits=10), "1.01"),
     (lambda: solitary.wave("1e999999999", digits=10), "power of ten"),
     (lambda: solitary.wave("1." + "5" * 2000, digits=10), "more than 1100 characters"),
     (lambda: solitary.wave(Fraction(3 * 2**5000 + 1, 2**5001), digits=10), "more than 4000 bits"),

@@ -6,14 +6,13 @@ use serde::Serialize;
 
 use super::AnalysisError;
 use super::fit::{least_squares, log10_factorial};
-use super::validate::CORE_TAU;
+use super::validate::{CORE_TAU, core_times, measure};
 use crate::bignum::log10_abs;
 use crate::engine::coefficients::Coefficients;
 use crate::error::{Error, Result};
 use crate::numeric::EvalError;
 use crate::numeric::eval::Formula;
 use crate::numeric::sum::terms::e_of;
-use crate::numeric::wave::solve;
 use crate::text::{fraction, sig};
 
 /// The exponents of Fig. 9: Hertz, and two closer to 1. They are dyadic so that `e^2 =
@@ -26,6 +25,8 @@ pub const CORE_SAMPLES: usize = 601;
 pub const FIT_FROM: usize = 10;
 /// An error is taken as resolved when it exceeds the exact wave's accuracy by this factor.
 pub const RESOLUTION: f64 = 10.0;
+/// The most digits of the exact wave: enough for the `n = 17/16` curve to reach `1e-30`.
+pub const MAX_DIGITS: usize = 36;
 
 /// The error of the truncation after `V_2K` at one `n`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -58,8 +59,8 @@ pub struct TruncationStudy {
     pub core_t: f64,
     /// `v_exact(0)`.
     pub peak: f64,
-    /// The exact wave's own accuracy, estimated from its documented error: `1e-16` of the
-    /// peak, and `3e-16/(n-1)` relative near `n = 1`, where the amplitude is ill-conditioned.
+    /// The exact wave's own accuracy (absolute): its two grids' agreement, its equation's
+    /// residual or `10^-digits` of the peak, whichever is largest.
     pub floor: f64,
     /// `K = 0 ..= order` of the coefficients.
     pub rows: Vec<TruncationRow>,
@@ -77,10 +78,6 @@ impl TruncationStudy {
     }
 }
 
-fn floor(n: f64, peak: f64) -> f64 {
-    1e-16 * peak * (3.0 / (n - 1.0)).max(1.0)
-}
-
 /// The minimum of `errors` (finite values only), if it is resolved and not at either end.
 fn interior_minimum(errors: &[f64], floor: f64) -> Option<Best> {
     let (order, &error) = errors
@@ -92,38 +89,35 @@ fn interior_minimum(errors: &[f64], floor: f64) -> Option<Best> {
         .then_some(Best { order, error })
 }
 
-/// Every truncation `K = 0 ..= c.order()` at exponent `n` against the exact wave.
+/// Every truncation `K = 0 ..= c.order()` at exponent `n` against the exact wave, in as
+/// many digits as the smallest error needs, up to [`MAX_DIGITS`].
 pub fn study(c: &Coefficients, n: f64) -> Result<TruncationStudy> {
     let e = e_of(c.param, n)?;
-    let wave = solve(n)?;
     let core_t = CORE_TAU / e;
-    let times = crate::numeric::linspace(0.0, core_t, CORE_SAMPLES);
-    let exact: Vec<f64> = times.iter().map(|&t| wave.velocity_at(t)).collect();
-    let peak = exact[0];
-    let mut rows = Vec::with_capacity(c.order() + 1);
-    for order in 0..=c.order() {
-        let row = match Formula::new(c, order, n) {
-            Ok(f) => TruncationRow {
+    let times = core_times(e);
+    let orders: Vec<usize> = (0..=c.order()).collect();
+    let (reference, measured) = measure(c, n, &orders, &times, MAX_DIGITS)?;
+    let peak = reference.peak();
+    let rows: Vec<TruncationRow> = measured
+        .iter()
+        .zip(&orders)
+        .map(|(row, &order)| {
+            // The place where the exponent turns upward is read from the double formula,
+            // which does not exist where the exponent overflows a double.
+            let turns_upward_at = match Formula::new(c, order, n) {
+                Ok(f) => Ok(f.turning_point()),
+                Err(Error::Eval(EvalError::ExponentOverflow { .. })) => Ok(None),
+                Err(other) => Err(other),
+            }?;
+            Ok(TruncationRow {
                 order,
-                max_error_core: times
-                    .iter()
-                    .zip(&exact)
-                    .map(|(&t, r)| (f.velocity(t) - r).abs())
-                    .fold(0.0, f64::max),
-                peak_error: (f.velocity(0.0) - peak).abs(),
-                turns_upward_at: f.turning_point(),
-            },
-            Err(Error::Eval(EvalError::ExponentOverflow { .. })) => TruncationRow {
-                order,
-                max_error_core: f64::NAN,
-                peak_error: f64::NAN,
-                turns_upward_at: None,
-            },
-            Err(other) => return Err(other),
-        };
-        rows.push(row);
-    }
-    let floor = floor(n, peak);
+                max_error_core: row.max_error_wave,
+                peak_error: (row.relative_error_wave[0] * peak).abs(),
+                turns_upward_at,
+            })
+        })
+        .collect::<Result<_>>()?;
+    let floor = reference.accuracy() * peak;
     let core: Vec<f64> = rows.iter().map(|r| r.max_error_core).collect();
     let crest: Vec<f64> = rows.iter().map(|r| r.peak_error).collect();
     Ok(TruncationStudy {

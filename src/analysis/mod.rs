@@ -8,6 +8,7 @@ pub mod borel;
 pub mod divergence;
 mod error;
 pub mod fit;
+pub mod reference;
 mod report;
 pub mod summation;
 pub mod tail;

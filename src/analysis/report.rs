@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::borel::LargeOrder;
 use super::tail::{Tail, TailCurve};
-use super::validate::{Report, Row, Sweep, Validation};
+use super::validate::{RESOLVED, Report, Row, Sweep, Validation};
 use crate::text::table::{Align, Table};
 
 /// `V0` for the Gaussian alone, `V0..V2K` for the truncation after `K`.
@@ -20,7 +20,7 @@ pub fn truncation_label(order: usize) -> String {
 }
 
 /// The rows of one comparison: label, max error, relative errors at the report times.
-fn error_table(v: &Validation, cells: impl Fn(&Row) -> (f64, Vec<f64>)) -> Table {
+fn error_table(v: &Validation, cells: impl Fn(&Row) -> (String, Vec<f64>)) -> Table {
     let times: Vec<String> = v.report_times.iter().map(|t| format!("t={t}")).collect();
     let mut table = Table::new(2)
         .column("approx.", Align::Left, 12, 0)
@@ -34,7 +34,7 @@ fn error_table(v: &Validation, cells: impl Fn(&Row) -> (f64, Vec<f64>)) -> Table
     for r in &v.rows {
         let (max, rel) = cells(r);
         let rel: Vec<String> = rel.iter().map(|x| format!("{x:+.3e}")).collect();
-        table.row(vec![r.label.clone(), format!("{max:.3e}"), rel.join("  ")]);
+        table.row(vec![r.label.clone(), max, rel.join("  ")]);
     }
     table
 }
@@ -46,11 +46,21 @@ impl fmt::Display for Validation {
             "n = {}, e = {:.6} ({} parameterisation); core |tau| <= 3, i.e. |t| <= {:.4}; exact wave residual {:.1e}",
             self.n, self.e, self.parameterization, self.core_t, self.exact_wave_residual
         )?;
-        writeln!(f, "\n(a) against the exact travelling wave")?;
+        writeln!(
+            f,
+            "\n(a) against the exact travelling wave ({} digits, accurate to {:.0e} of its peak)",
+            self.reference_digits, self.reference_accuracy
+        )?;
         write!(
             f,
             "{}",
-            error_table(self, |r| (r.max_error_wave, r.relative_error_wave.clone()))
+            error_table(self, |r| {
+                let bound = if r.resolved { "" } else { "<= " };
+                (
+                    format!("{bound}{:.3e}", r.max_error_wave),
+                    r.relative_error_wave.clone(),
+                )
+            })
         )?;
         if let (Some(ball), Some(diff)) = (self.simulated_ball, self.wave_vs_simulation) {
             writeln!(
@@ -59,7 +69,7 @@ impl fmt::Display for Validation {
             )?;
             let table = error_table(self, |r| {
                 (
-                    r.max_error_simulation.unwrap_or(f64::NAN),
+                    format!("{:.3e}", r.max_error_simulation.unwrap_or(f64::NAN)),
                     r.relative_error_simulation.clone().unwrap_or_default(),
                 )
             });
@@ -67,6 +77,19 @@ impl fmt::Display for Validation {
             writeln!(
                 f,
                 "\n(a) vs (b): max |v_simulation - v_exact| over the core = {diff:.2e}"
+            )?;
+            let amplification = (self.n + 1.0) / (self.n - 1.0);
+            if amplification > 10.0 {
+                writeln!(
+                    f,
+                    "note: rescaling to unit delay multiplies the simulated delay's relative error by (n+1)/(n-1) = {amplification:.0} in v"
+                )?;
+            }
+        }
+        if self.rows.iter().any(|r| !r.resolved) {
+            writeln!(
+                f,
+                "note: <= marks errors within {RESOLVED:.0e} times the exact wave's accuracy (upper bounds)"
             )?;
         }
         for r in &self.rows {

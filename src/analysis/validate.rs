@@ -11,14 +11,14 @@ use serde::Serialize;
 
 use super::AnalysisError;
 use super::fit::power;
+use super::reference::{MIN_DIGITS, Measured, Reference};
 use super::truncation_label;
 use crate::engine::coefficients::Coefficients;
 use crate::error::Result;
-use crate::numeric::chain::{ChainConfig, unit_delay_profile};
+use crate::numeric::chain::{ChainConfig, tolerance_for, unit_delay_profile};
 use crate::numeric::eval::Formula;
 use crate::numeric::nesterenko::Nesterenko;
 use crate::numeric::sum::terms::e_of;
-use crate::numeric::wave::solve;
 use crate::progress::{Progress, checkpoint};
 
 /// Half-width of the core in slow time: errors are measured over `|tau| <= 3`.
@@ -44,6 +44,9 @@ pub struct Row {
     pub relative_error_simulation: Option<Vec<f64>>,
     /// Where a truncated exponent turns upward again (positive leading coefficient).
     pub turns_upward_at: Option<f64>,
+    /// Whether `max_error_wave` is [`RESOLVED`] against the reference's accuracy, so that
+    /// it holds three digits (if not, it is an upper bound).
+    pub resolved: bool,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -60,28 +63,18 @@ pub struct Validation {
     /// The simulated ball and chain, if any.
     pub simulated_ball: Option<usize>,
     pub chain: Option<ChainConfig>,
+    /// The advance-delay equation's residual of the reference, relative to the peak force.
     pub exact_wave_residual: f64,
+    /// The digits of the multiprecision reference, chosen for the smallest error.
+    pub reference_digits: usize,
+    /// Its absolute accuracy relative to its peak.
+    pub reference_accuracy: f64,
 }
 
-fn core_times(e: f64) -> Vec<f64> {
+pub(super) fn core_times(e: f64) -> Vec<f64> {
     let end = CORE_TAU / e;
     (0..CORE_SAMPLES)
         .map(|i| end * i as f64 / (CORE_SAMPLES - 1) as f64)
-        .collect()
-}
-
-fn max_error(approx: impl Fn(f64) -> f64, reference: &[f64], times: &[f64]) -> f64 {
-    times
-        .iter()
-        .zip(reference)
-        .map(|(&t, r)| (approx(t) - r).abs())
-        .fold(0.0, f64::max)
-}
-
-fn relative(approx: impl Fn(f64) -> f64, reference: impl Fn(f64) -> f64) -> Vec<f64> {
-    REPORT_TIMES
-        .iter()
-        .map(|&t| (approx(t) - reference(t)) / reference(t))
         .collect()
 }
 
@@ -114,9 +107,37 @@ pub fn ball_range(c: &Coefficients, n: f64, balls: usize) -> Result<(usize, usiz
     Ok((reach.ceil() as usize + 2, balls.saturating_sub(1), reach))
 }
 
+/// The paper's chain and ball 50 where the wave forms within a few tens of balls; near
+/// `n = 1` a chain long enough for the launched wave to be steady at the compared ball.
+///
+/// The striker's pulse sheds a dispersive train that the solitary wave outruns only slowly
+/// as `n` approaches 1: the delay between peaks settles after about 43 balls at `n = 3/2`
+/// and 2 200 at `n = 1.01` (`simulate`'s fitted range), i.e. about `22/(n-1)` balls. Where
+/// that is past ball 50 the chain is three times as long, and the ball sits one core width
+/// before its far end.
+pub fn default_chain(c: &Coefficients, n: f64) -> Result<(ChainConfig, usize)> {
+    let steady = (22.0 / (n - 1.0)).ceil();
+    if !(steady.is_finite() && steady > 50.0) {
+        return Ok((ChainConfig::default(), 50));
+    }
+    let balls = (3 * steady as usize).div_ceil(100) * 100;
+    let (_, _, reach) = ball_range(c, n, balls)?;
+    Ok((
+        ChainConfig {
+            balls,
+            tolerance: tolerance_for(balls),
+            ..ChainConfig::default()
+        },
+        balls - reach.ceil() as usize - 2,
+    ))
+}
+
 /// Tabulates every truncation in `orders` (each `<= c.order()`) and Nesterenko's
 /// approximation at exponent `n`, against the exact wave and, if `chain` is given, against
 /// ball `ball` of that simulated chain (inside [`ball_range`]).
+///
+/// The exact wave is the multiprecision [`Reference`], with as many digits as the smallest
+/// error needs for three of its own ([`measure`]).
 pub fn validate(
     c: &Coefficients,
     n: f64,
@@ -150,12 +171,9 @@ pub fn validate(
     }
     progress.stage(
         &format!("validating {} truncations at n = {n}", orders.len()),
-        orders.len() as u64 + 2,
+        3,
     );
-    let wave = solve(n)?;
-    progress.advance(1);
     let times = core_times(e);
-    let exact: Vec<f64> = times.iter().map(|&t| wave.velocity_at(t)).collect();
     let sim = match &chain {
         Some((config, ball)) => Some(simulated(
             &ChainConfig {
@@ -167,57 +185,141 @@ pub fn validate(
         )?),
         None => None,
     };
-    let mut rows = Vec::new();
-    let mut add =
-        |label: String, order: Option<usize>, v: &dyn Fn(f64) -> f64, turns: Option<f64>| {
-            rows.push(Row {
-                label,
-                order,
-                max_error_wave: max_error(v, &exact, &times),
-                relative_error_wave: relative(v, |t| wave.velocity_at(t)),
-                max_error_simulation: sim.as_ref().map(|s| max_error(v, &s.at, &times)),
-                relative_error_simulation: sim.as_ref().map(|s| {
-                    REPORT_TIMES
-                        .iter()
-                        .zip(&s.at_report)
-                        .map(|(&t, r)| (v(t) - r) / r)
-                        .collect()
-                }),
-                turns_upward_at: turns,
-            });
-        };
+    progress.advance(1);
+    checkpoint(progress)?;
+    let (reference, rows) = measure(c, n, orders, &times, MAX_REFERENCE_DIGITS)?;
     progress.advance(2);
-    for (i, &k) in orders.iter().enumerate() {
-        checkpoint(progress)?;
-        let f = Formula::new(c, k, n)?;
-        add(
-            truncation_label(k),
-            Some(k),
-            &|t| f.velocity(t),
-            f.turning_point(),
-        );
-        progress.advance(i as u64 + 3);
-    }
     let nest = Nesterenko::new(n)?;
-    add("Nesterenko".into(), None, &|t| nest.velocity(t), None);
+    let exact: Vec<f64> = times
+        .iter()
+        .map(|&t| reference.velocity(t).to_f64())
+        .collect();
+    let against_simulation = |v: &dyn Fn(f64) -> f64, s: &Simulated| {
+        let max = times
+            .iter()
+            .zip(&s.at)
+            .map(|(&t, r)| (v(t) - r).abs())
+            .fold(0.0, f64::max);
+        let relative = REPORT_TIMES
+            .iter()
+            .zip(&s.at_report)
+            .map(|(&t, r)| (v(t) - r) / r)
+            .collect();
+        (max, relative)
+    };
+    let mut table = Vec::with_capacity(orders.len() + 1);
+    for (row, &k) in rows.into_iter().zip(orders) {
+        let f = Formula::new(c, k, n)?;
+        let (max_sim, relative_sim) = sim
+            .as_ref()
+            .map(|s| against_simulation(&|t| f.velocity(t), s))
+            .unzip();
+        table.push(Row {
+            label: truncation_label(k),
+            order: Some(k),
+            max_error_simulation: max_sim,
+            relative_error_simulation: relative_sim,
+            turns_upward_at: f.turning_point(),
+            ..row
+        });
+    }
+    let measured = Measured::new(c, 0, &reference, &times)?;
+    let (max_sim, relative_sim) = sim
+        .as_ref()
+        .map(|s| against_simulation(&|t| nest.velocity(t), s))
+        .unzip();
+    let nest_max = measured.max_error_of(&|t| nest.velocity(t));
+    table.push(Row {
+        label: "Nesterenko".into(),
+        order: None,
+        max_error_wave: nest_max,
+        relative_error_wave: REPORT_TIMES
+            .iter()
+            .map(|&t| measured.relative_error_of(nest.velocity(t), t))
+            .collect(),
+        resolved: nest_max >= RESOLVED * reference.accuracy() * reference.peak(),
+        max_error_simulation: max_sim,
+        relative_error_simulation: relative_sim,
+        turns_upward_at: None,
+    });
     let wave_vs_simulation = sim.as_ref().map(|s| {
         s.at.iter()
             .zip(&exact)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max)
     });
+    progress.advance(3);
     Ok(Validation {
         n,
         e,
         parameterization: c.param.name(),
         core_t: CORE_TAU / e,
         report_times: REPORT_TIMES.to_vec(),
-        rows,
+        rows: table,
         wave_vs_simulation,
         simulated_ball: chain.map(|(_, b)| b),
         chain: chain.map(|(c, _)| ChainConfig { exponent: n, ..c }),
-        exact_wave_residual: wave.residual().largest(),
+        exact_wave_residual: reference.equation_residual(),
+        reference_digits: reference.digits(),
+        reference_accuracy: reference.accuracy(),
     })
+}
+
+/// An error is resolved, to three digits, when it is this many times the reference's
+/// accuracy.
+pub const RESOLVED: f64 = 1e3;
+/// The most digits `validate` asks of the reference; an error below that many is reported
+/// as not resolved.
+pub const MAX_REFERENCE_DIGITS: usize = 64;
+
+/// The errors of the truncations `orders` at `n` over `times`, against a reference with
+/// enough digits for every error to be [`RESOLVED`]: first [`MIN_DIGITS`], then as many as
+/// the smallest error measured needs, with four digits of margin (each pass can only find an
+/// error down to its own accuracy, so one that sits at it asks for 16 more digits), at most
+/// `max_digits`. Only the wave fields of the rows are filled.
+pub fn measure(
+    c: &Coefficients,
+    n: f64,
+    orders: &[usize],
+    times: &[f64],
+    max_digits: usize,
+) -> Result<(Reference, Vec<Row>)> {
+    let top = orders.iter().copied().max().unwrap_or(0);
+    let mut digits = MIN_DIGITS;
+    loop {
+        let reference = Reference::new(n, digits)?;
+        let measured = Measured::new(c, top, &reference, times)?;
+        let floor = reference.accuracy() * reference.peak();
+        let rows: Vec<Row> = orders
+            .iter()
+            .map(|&k| {
+                let max = measured.max_error(k);
+                Row {
+                    label: truncation_label(k),
+                    order: Some(k),
+                    max_error_wave: max,
+                    relative_error_wave: REPORT_TIMES
+                        .iter()
+                        .map(|&t| measured.relative_error_at(k, t))
+                        .collect(),
+                    resolved: max >= RESOLVED * floor,
+                    max_error_simulation: None,
+                    relative_error_simulation: None,
+                    turns_upward_at: None,
+                }
+            })
+            .collect();
+        let smallest = rows
+            .iter()
+            .map(|r| r.max_error_wave)
+            .filter(|e| e.is_finite())
+            .fold(f64::INFINITY, f64::min);
+        if rows.iter().all(|r| r.resolved) || digits >= max_digits {
+            return Ok((reference, rows));
+        }
+        let needed = (-(smallest / reference.peak()).log10()).ceil() as usize + 4;
+        digits = needed.max(digits + 16).min(max_digits);
+    }
 }
 
 /// The error of one truncation at several `e`, and the fitted power.
@@ -281,22 +383,40 @@ pub fn sweep(
     if ns.len() < 2 {
         return Err(AnalysisError::TooFewExponents { count: ns.len() }.into());
     }
-    let mut errors: Vec<Vec<(f64, f64)>> = vec![Vec::new(); orders.len()];
     progress.stage(
         &format!("convergence sweep over {} exponents", ns.len()),
         ns.len() as u64,
     );
-    for (i, &n) in ns.iter().enumerate() {
-        checkpoint(progress)?;
+    // One exponent per thread: each reference is independent, and their costs differ
+    // (the one nearest n = 1 is the widest).
+    let per_n: Vec<Result<Vec<f64>>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = ns
+            .iter()
+            .map(|&n| {
+                scope.spawn(move || -> Result<Vec<f64>> {
+                    let times = core_times(e_of(c.param, n)?);
+                    let (_, rows) = measure(c, n, orders, &times, MAX_REFERENCE_DIGITS)?;
+                    Ok(rows.iter().map(|r| r.max_error_wave).collect())
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .enumerate()
+            .map(|(i, h)| {
+                let result = h.join().expect("a sweep thread panicked");
+                progress.advance(i as u64 + 1);
+                result
+            })
+            .collect()
+    });
+    checkpoint(progress)?;
+    let mut errors: Vec<Vec<(f64, f64)>> = vec![Vec::new(); orders.len()];
+    for (&n, maxima) in ns.iter().zip(per_n) {
         let e = e_of(c.param, n)?;
-        let wave = solve(n)?;
-        let times = core_times(e);
-        let exact: Vec<f64> = times.iter().map(|&t| wave.velocity_at(t)).collect();
-        for (j, &k) in orders.iter().enumerate() {
-            let f = Formula::new(c, k, n)?;
-            errors[j].push((e, max_error(|t| f.velocity(t), &exact, &times)));
+        for (row, max) in errors.iter_mut().zip(maxima?) {
+            row.push((e, max));
         }
-        progress.advance(i as u64 + 1);
     }
     let rows = orders
         .iter()

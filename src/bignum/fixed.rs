@@ -6,6 +6,7 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
+use crate::bignum::float::Float;
 use crate::bignum::{Int, Rat, Signed, ToPrimitive, Zero};
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -46,6 +47,11 @@ impl Fixed {
         let shift = self.m.bits().saturating_sub(64);
         let top = (&self.m >> shift).to_f64().unwrap_or(0.0);
         top * 2f64.powi(shift as i32 - self.bits as i32)
+    }
+
+    /// The value rounded to a [`Float`] of `precision` bits.
+    pub fn to_float(&self, precision: usize) -> Float {
+        Float::from_int(&self.m, precision).mul_pow2(-(self.bits as i32))
     }
 
     pub fn abs(&self) -> Fixed {

@@ -77,7 +77,7 @@ pub struct PhysicalArgs {
     #[arg(long, value_name = "SPEED", value_parser = speed, allow_hyphen_values = true)]
     pub striker_velocity: Option<f64>,
     /// Significant digits of the constants, 1 to 1000. Up to 15 from the double-precision
-    /// wave; beyond, from the exact wave solved again in multiprecision (n from 1.02 to 20),
+    /// wave; beyond, from the exact wave solved again in multiprecision (n from 1.01 to 20),
     /// which takes about 0.6 s at 30 digits and 2 s at 50, growing like D^3 (13 s at 100);
     /// above 50 only with --force.
     #[arg(long, value_name = "D", default_value_t = 6, value_parser = digits)]

@@ -6,7 +6,7 @@ use solitary::analysis::validate::{self, Sweep};
 use solitary::engine::coefficients::{ORDER_LIMIT, Request};
 use solitary::engine::param::Parameterization;
 use solitary::error::Result;
-use solitary::numeric::chain::ChainConfig;
+use solitary::numeric::chain::tolerance_for;
 
 use super::args::{ParamArg, ReportFormat, ThreadsArg};
 use super::coeffs::coefficients;
@@ -50,11 +50,15 @@ pub struct ValidateArgs {
     /// Skip the chain simulation (compare with the exact wave only).
     #[arg(long)]
     pub no_simulation: bool,
-    /// The simulated ball (of 100) whose rescaled velocity is compared; its crest must come
-    /// late enough after the impact for the whole core, i.e. ball > 3/e + 2 (ball 9 to 99 at
-    /// n = 3/2).
-    #[arg(long, default_value_t = 50)]
-    pub ball: usize,
+    /// Balls in the simulated chain (default: 100, or near n = 1 enough for the launched wave
+    /// to be steady, about 66/(n-1)).
+    #[arg(long, requires = "ball")]
+    pub balls: Option<usize>,
+    /// The simulated ball whose rescaled velocity is compared; its crest must come late
+    /// enough after the impact for the whole core, i.e. ball > 3/e + 2 (ball 9 to 99 of 100
+    /// at n = 3/2). Default: 50 of 100, or near n = 1 one core width before the far end.
+    #[arg(long)]
+    pub ball: Option<usize>,
     /// Report format.
     #[arg(long, short, value_enum, default_value_t = ReportFormat::Text)]
     pub format: ReportFormat,
@@ -98,7 +102,16 @@ pub fn run(a: ValidateArgs, ctx: &Context) -> Result<Outcome> {
         &a.threads.apply(Request::new(param, top)).force(a.force),
         ctx,
     )?;
-    let chain = (!a.no_simulation).then(|| (ChainConfig::default(), a.ball));
+    let chain = if a.no_simulation {
+        None
+    } else {
+        let (mut config, ball) = validate::default_chain(&c, a.n)?;
+        if let Some(balls) = a.balls {
+            config.balls = balls;
+            config.tolerance = tolerance_for(balls);
+        }
+        Some((config, a.ball.unwrap_or(ball)))
+    };
     let table = validate::validate(&c, a.n, &orders, chain, &ctx.progress)?;
     let sweep = if a.sweep {
         let ns =

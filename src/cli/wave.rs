@@ -32,7 +32,7 @@ pub enum WaveFormat {
 
 #[derive(Args)]
 pub struct WaveArgs {
-    /// Exponent of the force law: from 1.0001 to 50 in double precision, from 1.02 to 20 with
+    /// Exponent of the force law: from 1.0001 to 50 in double precision, from 1.01 to 20 with
     /// --digits or --t (the multiprecision wave; the decimal given is used exactly).
     #[arg(long, value_parser = parse_exponent)]
     pub n: Exponent,

@@ -3,7 +3,7 @@
 
 use super::util::runs;
 use crate::analysis::divergence::{
-    CORE_SAMPLES, Fit, Growth, RESOLUTION, TruncationStudy, describe,
+    CORE_SAMPLES, Fit, Growth, MAX_DIGITS, RESOLUTION, TruncationStudy, describe,
 };
 use crate::analysis::validate::CORE_TAU;
 use crate::engine::coefficients::Coefficients;
@@ -15,9 +15,9 @@ const COLORS: [Color; 3] = [Color::Blue, Color::Vermillion, Color::Green];
 
 /// Fig. 9's vertical range: room above the data for the legend, and below it for the marks
 /// of truncations that blow up.
-const FIG9_Y: (f64, f64) = (1e-18, 1e8);
+const FIG9_Y: (f64, f64) = (1e-39, 1e8);
 /// The heights at which blown-up truncations are marked, per exponent.
-const BLOWUP_Y: [f64; 3] = [1e-17, 4e-18, 2e-18];
+const BLOWUP_Y: [f64; 3] = [1e-37, 2.5e-38, 6e-39];
 
 pub fn fig9(studies: &[TruncationStudy], growth: &Growth, order: usize) -> Result<Chart> {
     let mut chart = Chart::new(
@@ -32,12 +32,15 @@ pub fn fig9(studies: &[TruncationStudy], growth: &Growth, order: usize) -> Resul
     for (i, s) in studies.iter().enumerate() {
         let color = COLORS[i % COLORS.len()];
         let name = fraction(s.n);
+        // Errors within RESOLUTION of the exact wave's accuracy are not drawn: they measure
+        // the reference, not the truncation.
+        let resolved = |e: f64| e.is_finite() && e > RESOLUTION * s.floor;
         let core: Vec<(f64, Option<f64>)> = s
             .rows
             .iter()
             .map(|r| {
                 let e = r.max_error_core;
-                (r.order as f64, (e.is_finite() && e <= 1.0).then_some(e))
+                (r.order as f64, (resolved(e) && e <= 1.0).then_some(e))
             })
             .collect();
         for (j, run) in runs(&core).into_iter().enumerate() {
@@ -54,7 +57,7 @@ pub fn fig9(studies: &[TruncationStudy], growth: &Growth, order: usize) -> Resul
             .map(|r| {
                 (
                     r.order as f64,
-                    r.peak_error.is_finite().then_some(r.peak_error),
+                    resolved(r.peak_error).then_some(r.peak_error),
                 )
             })
             .collect();
@@ -106,7 +109,9 @@ pub fn fig9(studies: &[TruncationStudy], growth: &Growth, order: usize) -> Resul
     }
     Ok(chart.caption(format!(
         "Truncations after V_2K (K = 0 to {order}) at unit delay, against the exact travelling \
-         wave; max over {CORE_SAMPLES} samples of 0 ≤ τ ≤ {CORE_TAU}, and at t = 0. Squares \
+         wave to as many digits as its smallest error needs (at most {MAX_DIGITS}); the largest \
+         error over 0 ≤ τ ≤ {CORE_TAU} ({CORE_SAMPLES} samples, the largest refined), and at \
+         t = 0. Squares \
          along the bottom: truncations whose max error exceeds 1 (a positive leading \
          coefficient makes them turn upward inside the core). {}",
         notes.join(" ")

@@ -1,11 +1,12 @@
 //! The series against independent numerics, and the numerics against each other.
 
+use solitary::analysis::reference::max_error;
 use solitary::analysis::tail::{local_slopes, tail};
 use solitary::analysis::validate::{SWEEP_E, sweep, validate};
 use solitary::engine::coefficients::{Request, compute};
 use solitary::engine::param::Parameterization;
 use solitary::numeric::chain::ChainConfig;
-use solitary::numeric::eval::Formula;
+use solitary::numeric::eval::{Formula, PreciseTruncations};
 use solitary::numeric::nesterenko::Nesterenko;
 use solitary::numeric::wave::solve;
 use solitary::progress::Quiet;
@@ -31,13 +32,70 @@ fn each_order_improves_on_the_last_at_three_halves_and_beats_nesterenko() {
     assert_eq!(nesterenko.label, "Nesterenko");
     assert!(nesterenko.max_error_wave > 100.0 * errors[2]);
     // Two independent numerical solutions: the exact wave and ball 50 of the simulated chain.
+    // With the steady delay they agree to round-off of the simulation (1.3e-13).
     let agreement = v.wave_vs_simulation.unwrap();
-    assert!(agreement < 1e-7, "exact wave vs simulation: {agreement:e}");
+    assert!(agreement < 1e-12, "exact wave vs simulation: {agreement:e}");
     assert!(
         v.rows[3].turns_upward_at.is_some(),
         "V6's leading coefficient is positive"
     );
     assert!(v.rows[4].turns_upward_at.is_none());
+}
+
+#[test]
+fn near_one_the_errors_hold_against_the_series_summed_far_beyond() {
+    // At n = 1.02 the terms fall by about e^2 = 1/101 per order: the series summed to K = 30
+    // in exact rationals (rounded once, to 256 bits) is good to about 1e-30, far below the
+    // errors of V0..V8 and V0..V16. An independent reference: no wave is solved.
+    let c = compute(&Request::new(Parameterization::Paper, 30), &Quiet).unwrap();
+    let n = 1.02;
+    let v = validate(&c, n, &[4, 8], None, &Quiet).unwrap();
+    let series = PreciseTruncations::new(&c, 30, n, 256, v.core_t).unwrap();
+    let times: Vec<f64> = (0..=600).map(|i| v.core_t * i as f64 / 600.0).collect();
+    for (row, k) in v.rows.iter().zip([4, 8]) {
+        let error = |t: f64| {
+            let w = series.exponents(t);
+            (&w[k].exp() - &w[30].exp()).to_f64()
+        };
+        let sampled: Vec<f64> = times.iter().map(|&t| error(t)).collect();
+        let (_, expected) = max_error(&error, &times, &sampled);
+        let off = (row.max_error_wave - expected) / expected;
+        assert!(
+            row.resolved && off.abs() < 1e-3,
+            "K = {k}: {:e} against {expected:e}",
+            row.max_error_wave
+        );
+        let at_two = error(2.0) / series.exponents(2.0)[30].exp().to_f64();
+        let off = (row.relative_error_wave[1] - at_two) / at_two;
+        assert!(
+            off.abs() < 1e-3,
+            "K = {k}, t = 2: {:e} against {at_two:e}",
+            row.relative_error_wave[1]
+        );
+    }
+    // Below anything the double-precision wave could measure (3.7e-19).
+    assert!(
+        v.rows[1].max_error_wave < 1e-17,
+        "{:e}",
+        v.rows[1].max_error_wave
+    );
+}
+
+#[test]
+fn far_from_the_crest_relative_errors_are_true_ones() {
+    // At n = 2, t = 4 the wave is 2.247939652759939e-26 (the 20-digit far field of `solitary
+    // wave --n 2 --digits 20 --t 4`); the double-precision spectral wave there is round-off,
+    // and the relative error of every truncation used to read -1.
+    let c = compute(&Request::new(Parameterization::Paper, 2), &Quiet).unwrap();
+    let v = validate(&c, 2.0, &[0], None, &Quiet).unwrap();
+    // V0 = exp(1/2 - 6 e^2 t^2) with e^2 = 1/3.
+    let exact = 2.247939652759939e-26;
+    let expected = ((0.5f64 - 32.0).exp() - exact) / exact;
+    let got = v.rows[0].relative_error_wave[3];
+    assert!(
+        ((got - expected) / expected).abs() < 1e-10,
+        "{got:e} against {expected:e}"
+    );
 }
 
 #[test]

@@ -204,7 +204,7 @@ fn digits_past_double_precision_for_an_unsolved_exponent_or_the_cost_limit_are_r
     assert!(stderr(&o).contains("1000"), "{}", stderr(&o));
     let o = run(&["--digits", "20", "--stiffness", "1e9", "--exponent", "25"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("1.02 to 20"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("1.01 to 20"), "{}", stderr(&o));
     for o in [
         run(&["--digits", "60"]),
         run(&["--digits", "20", "--stiffness", "1e9", "--exponent", "25"]),

@@ -73,9 +73,10 @@ use cosine::{Cosine, even_at};
 use far::FarField;
 pub use summary::{PreciseSummary, Values};
 
-/// The smallest exponent solved: below it the far field's march stalls and the core's grid
-/// widens like `1/sqrt(n - 1)`.
-pub const MIN_N: f64 = 1.02;
+/// The smallest exponent solved: the core's grid widens like `1/sqrt(n - 1)` and a Newton
+/// step gains fewer digits as `n` nears 1 (24 digits take 4 s at `n = 1.01`, 8 s at 1.005).
+/// Down here the core reaches past `|t| = MAX_REACH`, so the far field is never marched.
+pub const MIN_N: f64 = 1.01;
 /// The largest exponent solved (the spectrum of `r^n` widens like `n`).
 pub const MAX_N: f64 = 20.0;
 /// The most significant digits computed.
@@ -264,6 +265,16 @@ impl PreciseWave {
     /// Fails with [`WaveError::OutsideDomain`] outside [`PreciseWave::domain`].
     pub fn velocity(&self, t: f64) -> Result<Float> {
         self.velocity_at(&Float::from_f64(t, self.bits))
+    }
+
+    /// `v(t)` from the core's series wherever the second grid reaches, past the join too:
+    /// there its error is absolute, about [`Accuracy::grid_agreement`] of the peak, which is
+    /// what a maximum error over the core needs. `None` beyond the grid.
+    pub fn core_velocity(&self, t: f64) -> Option<Float> {
+        (t.abs() <= self.grids[1].length / 2.0).then(|| {
+            self.cosine()
+                .evaluate(&self.velocity, &Float::from_f64(-t.abs(), self.bits))
+        })
     }
 
     /// `ln v(t)`, also where `v` is below the range of `f64`.

@@ -7,7 +7,8 @@
 //! half grid has a few hundred nodes). Each step
 //! multiplies the error by about `|I - J_f64^-1 J|`, round-off in `J_f64` times its condition
 //! (below 100 for `n >= 1.02`: the amplitude mode has eigenvalue `1 - n`, the even
-//! oscillator modes about `2 k e^2`), so each step gains about 13 digits. On the even
+//! oscillator modes about `2 k e^2`), so each step gains about 13 digits; the condition grows
+//! like `1/(n - 1)`, and at `n = 1.01` a step may gain only a few. On the even
 //! functions `J` is invertible: the only neutral direction, the translation `r'`, is odd.
 
 use super::cosine::Cosine;
@@ -76,9 +77,9 @@ pub(super) fn refine(
             }
             .into());
         }
-        // Stop at the target, or once a step no longer gains a factor of 10 (the
-        // round-off floor of the working precision).
-        let stalled = residual > 0.1 * best;
+        // Stop at the target, or once a step no longer gains a factor of 2 (the round-off
+        // floor of the working precision). Near n = 1 a step gains only a few digits.
+        let stalled = residual > 0.5 * best;
         best = best.min(residual);
         if residual <= target || stalled || steps == MAX_STEPS {
             if best > target {

@@ -10,6 +10,9 @@
 //! few ulps relative to `|W|`. Where `exp` underflows the result is exactly `0.0`. (For
 //! `n = exp(e^2)`, `e^2 = ln n` is irrational; it is rounded once and the rest is the same.)
 
+mod precise;
+pub use precise::PreciseTruncations;
+
 use serde::Serialize;
 
 use super::EvalError;

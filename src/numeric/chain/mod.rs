@@ -76,6 +76,7 @@
 //! `v_unit(s) = b^((n+1)/(n-1)) v_k(t_peak_k + b s)`: [`unit_delay_profile`] samples it.
 
 mod delay;
+mod earliest;
 mod error;
 pub mod file;
 mod model;

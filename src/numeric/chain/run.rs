@@ -5,6 +5,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::earliest::Earliest;
 use super::model::{Active, Model, Run, Watch};
 use super::setup::{Setup, Start};
 use super::wave_start;
@@ -138,11 +139,10 @@ struct Chain {
     u: Vec<f64>,
     tu: Vec<f64>,
     active: Vec<bool>,
-    /// Pending closings outside the runs; `stamp` invalidates superseded predictions, and
-    /// `predicted` is the time of the valid one.
-    queue: BinaryHeap<Reverse<Closing>>,
+    /// The pending closing of each contact outside the runs (infinite when none); `stamp`
+    /// invalidates superseded predictions in `real_queue`.
+    predicted: Earliest,
     stamp: Vec<u32>,
-    predicted: Vec<f64>,
     /// Whether the valid prediction of each contact is fast enough to be integrated (it
     /// starts a run), and those predictions again, to find the earliest.
     real: Vec<bool>,
@@ -211,7 +211,7 @@ impl Chain {
     /// Predicts when contact `c`, outside the runs, closes.
     fn predict(&mut self, c: usize) {
         self.stamp[c] = self.stamp[c].wrapping_add(1);
-        self.predicted[c] = f64::INFINITY;
+        self.predicted.set(c, f64::INFINITY);
         self.real[c] = false;
         if self.in_runs(c) || !self.sys.model.law[c].present() || !self.sys.is_open(c) {
             return;
@@ -221,21 +221,20 @@ impl Chain {
             return;
         }
         let t = self.tx[c] + ((self.sys.closing_at[c] - self.x[c]) / rate).max(0.0);
-        self.predicted[c] = t;
-        let closing = Closing {
-            t,
-            contact: c,
-            stamp: self.stamp[c],
-        };
-        self.queue.push(Reverse(closing));
+        self.predicted.set(c, t);
         if rate >= self.resolution {
             self.real[c] = true;
-            self.real_queue.push(Reverse(closing));
+            self.real_queue.push(Reverse(Closing {
+                t,
+                contact: c,
+                stamp: self.stamp[c],
+            }));
         }
     }
 
     fn valid(&self, closing: &Closing) -> bool {
-        closing.stamp == self.stamp[closing.contact] && self.predicted[closing.contact] == closing.t
+        closing.stamp == self.stamp[closing.contact]
+            && self.predicted.time(closing.contact) == closing.t
     }
 
     /// Whether a closing fast enough to be integrated is still to come.
@@ -249,15 +248,13 @@ impl Chain {
         None
     }
 
-    /// The next valid predicted closing, without removing it.
-    fn next_closing(&mut self) -> Option<Closing> {
-        while let Some(&Reverse(next)) = self.queue.peek() {
-            if self.valid(&next) {
-                return Some(next);
-            }
-            self.queue.pop();
-        }
-        None
+    /// The next predicted closing, without removing it.
+    fn next_closing(&self) -> Option<Closing> {
+        self.predicted.first().map(|(t, contact)| Closing {
+            t,
+            contact,
+            stamp: self.stamp[contact],
+        })
     }
 
     /// The earliest time at which something outside the runs changes what the integrator
@@ -267,14 +264,16 @@ impl Chain {
         let n = self.balls();
         for run in &self.sys.runs {
             if run.first >= 1 {
-                t = t.min(self.predicted[run.first - 1]);
+                t = t.min(self.predicted.time(run.first - 1));
             }
             if run.last + 2 <= n {
-                t = t.min(self.predicted[run.last + 2]);
+                t = t.min(self.predicted.time(run.last + 2));
             }
         }
         for &j in &self.sys.tracked {
-            t = t.min(self.predicted[j]).min(self.predicted[j + 1]);
+            t = t
+                .min(self.predicted.time(j))
+                .min(self.predicted.time(j + 1));
         }
         t.min(self.real_pending().unwrap_or(f64::INFINITY))
     }
@@ -493,9 +492,8 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         u: vec![0.0; tracked],
         tu: vec![0.0; tracked],
         active: vec![false; n],
-        queue: BinaryHeap::new(),
+        predicted: Earliest::new(n + 1),
         stamp: vec![0; n + 1],
-        predicted: vec![f64::INFINITY; n + 1],
         real: vec![false; n + 1],
         real_queue: BinaryHeap::new(),
         extra_members: Vec::new(),
@@ -661,7 +659,6 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
                 .filter(|&ts| ts <= t);
             match (closing, sample) {
                 (Some(c), s) if s.is_none_or(|ts| c.t < ts) => {
-                    chain.queue.pop();
                     collide_outside(&mut chain, c, &mut record);
                 }
                 (_, Some(ts)) => {
@@ -953,7 +950,7 @@ fn collide_outside(chain: &mut Chain, closing: Closing, record: &mut Record) {
             chain.settle_ball(j, tc);
         }
     }
-    chain.predicted[c] = f64::INFINITY;
+    chain.predicted.set(c, f64::INFINITY);
     if chain.real[c] {
         // Fast enough to integrate: the balls start a run, with the contact closed.
         chain.real[c] = false;

@@ -46,13 +46,27 @@
 //!   absolute tolerance, is opened; it closes again only if its compression climbs back to
 //!   that level;
 //! * **instantaneous collisions**: two balls that meet slower than the velocity resolution
-//!   (the absolute tolerance) collide as hard spheres, exchanging momentum in an instant,
-//!   momentum and energy conserved exactly. Measured on 5 000 balls before this rule, such
-//!   closings came at approach speeds of `4e-16` between balls hundreds of places behind the
-//!   wave whose velocities had random signs: integration noise, not physics. Resolved by
-//!   integration each would last thousands of time units (the contact time of a Hertz
-//!   collision grows like `w^(-1/5)` as the speed `w` falls), keeping its balls in the
-//!   integrator at the wave's step size.
+//!   collide as hard spheres, exchanging momentum in an instant, momentum and energy
+//!   conserved exactly. Measured on 5 000 balls before this rule, such closings came at
+//!   approach speeds of `4e-16` between balls hundreds of places behind the wave whose
+//!   velocities had random signs: integration noise, not physics. Resolved by integration
+//!   each would last thousands of time units (the contact time of a Hertz collision grows
+//!   like `w^(-1/5)` as the speed `w` falls), keeping its balls in the integrator at the
+//!   wave's step size. The resolution is the absolute tolerance, but never below 16 units of
+//!   rounding of the largest velocity (`16 f64::EPSILON v_max`, `3.6e-15` for the paper's
+//!   striker): a velocity that was of order `v_max` keeps a rounding error of a few units
+//!   whatever the tolerance. At 100 000 balls (tolerance `1e-15`) the balls behind the wave
+//!   met at up to `1.13e-15`, and with the tolerance as the resolution 33 of those meetings
+//!   were integrated, each for thousands of time units: 12.6 runs on average beside the wave's.
+//!   The default tolerance is above this floor up to 2 800 balls, so shorter chains are
+//!   unchanged.
+//!
+//!   For equal masses such a collision exchanges the two velocities: the trajectories pass
+//!   through each other. Behind a long wave their number grows like the square of the length
+//!   (the balls left with noise velocities are as many as the balls passed, and they keep
+//!   meeting for as long as the wave runs): 22 838 at 10 000 balls, 11.6 million at 100 000.
+//!   Each is one event outside the integrator, cheap with the closings of all contacts held
+//!   in a tournament tree (a fraction of a microsecond).
 //!
 //! A run ends when every ball flies freely (with no collision fast enough to integrate still
 //! to come), or when the energy that contacts could still exchange

@@ -25,6 +25,13 @@ const GROW: usize = 3;
 /// so 8 balls are always enough for one step.
 const FIRST_MARGIN: usize = 8;
 
+/// Velocities that were of the order of `v_scale` carry rounding errors of a few units of
+/// `f64::EPSILON * v_scale` after the wave has passed, whatever the tolerance: at 100 000
+/// balls and tolerance `1e-15` the balls behind the wave met at up to `1.13e-15` (5 units),
+/// and 33 such meetings just above `atol` were integrated as collisions, each for thousands
+/// of time units. Approaches below this many units are not resolved.
+const ROUNDING: f64 = 16.0;
+
 /// What to record besides the always-kept results.
 pub(super) struct Plan<'a> {
     /// Times (any order) at which to stop exactly and keep every velocity.
@@ -211,13 +218,14 @@ impl Chain {
     /// Predicts when contact `c`, outside the runs, closes.
     fn predict(&mut self, c: usize) {
         self.stamp[c] = self.stamp[c].wrapping_add(1);
-        self.predicted.set(c, f64::INFINITY);
         self.real[c] = false;
-        if self.in_runs(c) || !self.sys.model.law[c].present() || !self.sys.is_open(c) {
-            return;
-        }
         let rate = self.rate(c);
-        if rate <= 0.0 {
+        if self.in_runs(c)
+            || !self.sys.model.law[c].present()
+            || !self.sys.is_open(c)
+            || rate <= 0.0
+        {
+            self.predicted.set(c, f64::INFINITY);
             return;
         }
         let t = self.tx[c] + ((self.sys.closing_at[c] - self.x[c]) / rate).max(0.0);
@@ -499,7 +507,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         extra_members: Vec::new(),
         quiet_energy: Sum::default(),
         quiet_momentum: Sum::default(),
-        resolution: atol,
+        resolution: atol.max(ROUNDING * f64::EPSILON * v_scale),
         changed: false,
         params_changed: false,
         switched: false,
@@ -950,9 +958,9 @@ fn collide_outside(chain: &mut Chain, closing: Closing, record: &mut Record) {
             chain.settle_ball(j, tc);
         }
     }
-    chain.predicted.set(c, f64::INFINITY);
     if chain.real[c] {
         // Fast enough to integrate: the balls start a run, with the contact closed.
+        chain.predicted.set(c, f64::INFINITY);
         chain.real[c] = false;
         chain.sys.toggle(c);
         record.closings += 1;
@@ -972,9 +980,12 @@ fn collide_outside(chain: &mut Chain, closing: Closing, record: &mut Record) {
     record.instantaneous += 1;
     if c >= 1 {
         chain.set_outside_velocity(c - 1, wa);
+        chain.predict(c - 1);
     }
+    chain.predict(c);
     if c < n {
         chain.set_outside_velocity(c, wb);
+        chain.predict(c + 1);
     }
 }
 
@@ -996,15 +1007,14 @@ impl Chain {
     }
 
     /// Changes the velocity of ball `j`, outside the runs and already settled, in a
-    /// collision: its bookkeeping, its predictions, and the runs and tracks that see it.
+    /// collision: its bookkeeping, and the runs and tracks that see it. The caller
+    /// predicts its contacts again (once each when both balls of a contact change).
     fn set_outside_velocity(&mut self, j: usize, w: f64) {
         let old = self.v[j];
         self.quiet_energy
             .add(self.ball_energy(j, w) - self.ball_energy(j, old));
         self.quiet_momentum.add(self.sys.model.mass[j] * (w - old));
         self.v[j] = w;
-        self.predict(j);
-        self.predict(j + 1);
         let n = self.balls();
         for run in self.sys.runs.iter_mut() {
             if run.first >= 1 && run.first - 1 == j {
@@ -1078,6 +1088,8 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
         } else {
             chain.settle_ball(j, t);
             chain.set_outside_velocity(j, w);
+            chain.predict(j);
+            chain.predict(j + 1);
         }
     }
 }

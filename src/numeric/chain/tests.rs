@@ -453,6 +453,21 @@ fn long_chains_and_a_long_launched_wave() {
     let (a, b) = (long.delay.unwrap().mean, paper_run().delay.unwrap().mean);
     assert!((a / b - 1.0).abs() < 1e-12, "delays {a} and {b}");
     assert!(long.stats.widest < 30, "{:?}", long.stats);
+    // Behind the wave the balls meet at rounding-level speeds (up to 5 units at 30 000
+    // balls); with the tolerance as the resolution two of those meetings were integrated.
+    let config = ChainConfig {
+        balls: 30_000,
+        tolerance: tolerance_for(30_000),
+        ..ChainConfig::default()
+    };
+    let longer = simulate(&config, &Observe::default()).unwrap();
+    assert_eq!(longer.stats.contact_closings, 0, "{:?}", longer.stats);
+    assert!(longer.stats.instantaneous_collisions > 100_000);
+    assert!(
+        longer.energy_error.abs() < 3e-12,
+        "{:e}",
+        longer.energy_error
+    );
 }
 
 fn bad(result: Result<impl std::fmt::Debug>) -> String {

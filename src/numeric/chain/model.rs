@@ -11,6 +11,16 @@ use std::cell::Cell;
 use super::setup::{ContactLaw, End, Setup};
 use crate::ode::{Direction, EventKind, StateView, System};
 
+/// The smallest compression whose Hertz force `x sqrt(x)` is a normal number.
+///
+/// Ahead of a wave the compressions fall through the whole exponent range to zero within a
+/// ball or two, and the forces of those below this are subnormal: arithmetic on them is
+/// done in microcode, one hundred times slower, and cost a quarter of the 100-ball chain's
+/// time (3.61 ms against 2.70 ms with the processor flushing subnormals to zero). Such a
+/// force is below every normal number, has lost part of its precision anyway, and changes
+/// no normal velocity; it is taken as zero, as the compressions below it already were.
+pub(super) const HERTZ_FLUSH: f64 = 7.910_967_875_272_202e-206;
+
 /// A contact law ready for evaluation. `stiffness` 0 marks an absent contact (a free end).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Law {
@@ -18,6 +28,9 @@ pub(super) struct Law {
     pub exponent: f64,
     /// `n = 3/2` with unit stiffness, whose power is cheaper as `x sqrt(x)`.
     hertz: bool,
+    /// Below this compression the force would be subnormal, and is zero (see
+    /// [`HERTZ_FLUSH`]).
+    flush: f64,
 }
 
 impl Law {
@@ -25,13 +38,20 @@ impl Law {
         stiffness: 0.0,
         exponent: 2.0,
         hertz: false,
+        flush: f64::INFINITY,
     };
 
     fn new(law: ContactLaw) -> Law {
+        let hertz = law.stiffness == 1.0 && law.exponent == 1.5;
         Law {
             stiffness: law.stiffness,
             exponent: law.exponent,
-            hertz: law.stiffness == 1.0 && law.exponent == 1.5,
+            hertz,
+            flush: if hertz {
+                HERTZ_FLUSH
+            } else {
+                (f64::MIN_POSITIVE / law.stiffness).powf(1.0 / law.exponent)
+            },
         }
     }
 
@@ -42,13 +62,12 @@ impl Law {
     /// The force at compression `x` (no force when `x <= 0`).
     #[inline(always)]
     pub fn force(&self, x: f64) -> f64 {
-        let x = x.max(0.0);
-        if self.hertz {
-            x * x.sqrt()
-        } else if x > 0.0 {
-            self.stiffness * x.powf(self.exponent)
-        } else {
+        if x < self.flush || x.is_nan() {
             0.0
+        } else if self.hertz {
+            x * x.sqrt()
+        } else {
+            self.stiffness * x.powf(self.exponent)
         }
     }
 
@@ -263,7 +282,7 @@ impl Active {
         let engaged = &self.engaged[run.first..run.first + nc];
         if self.model.uniform_hertz {
             for ((f, &x), &e) in forces.iter_mut().zip(xs).zip(engaged) {
-                let x = x.max(0.0);
+                let x = if x >= HERTZ_FLUSH { x } else { 0.0 };
                 *f = e * (x * x.sqrt());
             }
             for (j, dv) in dvs.iter_mut().enumerate() {

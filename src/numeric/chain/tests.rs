@@ -115,6 +115,22 @@ fn tiny_velocities_keep_their_relative_accuracy() {
 }
 
 #[test]
+fn only_subnormal_forces_are_flushed() {
+    // HERTZ_FLUSH is the smallest compression whose force is normal: one below it, the
+    // force would be subnormal, and it is zero.
+    use super::model::HERTZ_FLUSH;
+    let hertz = |x: f64| x * x.sqrt();
+    assert!(hertz(HERTZ_FLUSH) >= f64::MIN_POSITIVE);
+    assert!(hertz(HERTZ_FLUSH.next_down()) < f64::MIN_POSITIVE);
+    assert!(hertz(HERTZ_FLUSH.next_down()) > 0.0);
+    // The smallest velocities of Fig. 2 ahead of the crest are far above the normal range
+    // and the snapshot reaches down to exact zeros, so nothing normal was lost.
+    let v = &default_snapshot().velocities;
+    assert!(v[75..86].iter().all(|v| *v > 1e-300), "{:e}", v[85]);
+    assert_eq!(v[99], 0.0);
+}
+
+#[test]
 fn scaling_symmetry_of_section_two() {
     // For n = 3/2, a striker 2^5 times faster gives the same motion twice as fast.
     let slow = ChainConfig {

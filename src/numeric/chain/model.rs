@@ -273,6 +273,7 @@ impl Active {
         (behind - ahead) * self.model.inv_mass[j]
     }
 
+    #[inline(always)]
     fn run_rhs(&self, run: &Run, y: &[f64], dy: &mut [f64], forces: &mut [f64]) {
         let nc = run.contacts();
         let nb = nc - 1;
@@ -285,8 +286,9 @@ impl Active {
                 let x = if x >= HERTZ_FLUSH { x } else { 0.0 };
                 *f = e * (x * x.sqrt());
             }
-            for (j, dv) in dvs.iter_mut().enumerate() {
-                *dv = forces[j] - forces[j + 1];
+            // Zipped rather than indexed, so that the loop has no bounds checks and vectorizes.
+            for ((dv, &behind), &ahead) in dvs.iter_mut().zip(&forces[..nb]).zip(&forces[1..]) {
+                *dv = behind - ahead;
             }
         } else {
             let laws = &self.model.law[run.first..run.first + nc];
@@ -294,13 +296,14 @@ impl Active {
                 *f = e * law.force(x);
             }
             let inv_mass = &self.model.inv_mass[run.first..=run.last];
-            for (j, dv) in dvs.iter_mut().enumerate() {
-                *dv = (forces[j] - forces[j + 1]) * inv_mass[j];
+            let pairs = forces[..nb].iter().zip(&forces[1..]);
+            for ((dv, (&behind, &ahead)), &w) in dvs.iter_mut().zip(pairs).zip(inv_mass) {
+                *dv = (behind - ahead) * w;
             }
         }
         dxs[0] = run.outside[0] - vs[0];
-        for i in 1..nb {
-            dxs[i] = vs[i - 1] - vs[i];
+        for ((dx, &behind), &ahead) in dxs[1..nb].iter_mut().zip(&vs[..nb - 1]).zip(&vs[1..]) {
+            *dx = behind - ahead;
         }
         dxs[nb] = vs[nb - 1] - run.outside[1];
         let changed = |held: Option<f64>, f: f64| held.is_some_and(|h| h != f);
@@ -311,6 +314,9 @@ impl Active {
 }
 
 impl System for Active {
+    // Inlined into the integrator's stages, which are compiled for AVX2 where the processor
+    // has it, so that the force loop is vectorized with them.
+    #[inline(always)]
     fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
         let mut forces = std::mem::take(&mut self.forces);
         for run in &self.runs {

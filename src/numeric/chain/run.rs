@@ -593,6 +593,8 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     let mut duration = setup.end_time.unwrap_or(0.0);
     let m_min = setup.masses.iter().copied().fold(f64::INFINITY, f64::min);
     let mut hits: Vec<EventHit> = Vec::new();
+    // The runs' state after each step, in one buffer for the whole run.
+    let mut z: Vec<f64> = Vec::new();
     let end_time = setup.end_time.unwrap_or(f64::INFINITY);
     progress.stage(&format!("simulating the chain of {n} balls"), n as u64);
     let mut iterations: u64 = 0;
@@ -658,7 +660,10 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
                 }
             }
         }
-        let mut z = solver.as_ref().map_or(Vec::new(), |s| s.state().to_vec());
+        z.clear();
+        if let Some(s) = solver.as_ref() {
+            z.extend_from_slice(s.state());
+        }
         loop {
             let closing = chain.next_closing().filter(|c| c.t <= t);
             let sample = series_order
@@ -1108,6 +1113,8 @@ fn release(
     duration: f64,
 ) -> usize {
     let mut released = 0;
+    // Compared as forces, so that the power is taken only for a contact released.
+    let level = atol * m_min / duration;
     for r in 0..chain.sys.runs.len() {
         let run = chain.sys.runs[r];
         for c in run.first + 1..=run.last {
@@ -1115,10 +1122,9 @@ fn release(
                 continue;
             }
             let law = chain.sys.model.law[c];
-            let threshold = (atol * m_min / (law.stiffness * duration)).powf(1.0 / law.exponent);
-            if z[run.x(c)] < threshold {
+            if law.force(z[run.x(c)]) < level {
                 chain.sys.toggle(c);
-                chain.sys.closing_at[c] = threshold;
+                chain.sys.closing_at[c] = (level / law.stiffness).powf(1.0 / law.exponent);
                 released += 1;
             }
         }

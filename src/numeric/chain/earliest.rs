@@ -7,12 +7,13 @@
 //! the run. A tournament tree over the contacts holds exactly one time per contact, so an
 //! update walks one path of `log2(N)` nodes and the earliest is read at the root.
 
-/// A tournament tree: `winner[k]` is the index of the earliest time below node `k`, leaves
-/// `size..2 size` standing for the times themselves (ties go to the lower index).
+/// A tournament tree: node `k` holds the earliest `(time, index)` below it, its children
+/// being nodes `2k` and `2k+1`, and leaf `size + i` holds time `i` itself (ties go to the
+/// lower index). Each node carries its time, so that an update compares siblings, side by
+/// side in memory, instead of looking the times up all over the chain.
 #[derive(Clone, Debug)]
 pub(super) struct Earliest {
-    times: Vec<f64>,
-    winner: Vec<u32>,
+    nodes: Vec<(f64, u32)>,
     size: usize,
 }
 
@@ -20,66 +21,41 @@ impl Earliest {
     /// `len` times, all infinite.
     pub fn new(len: usize) -> Earliest {
         let size = len.max(1).next_power_of_two();
-        let mut winner = vec![0; size];
+        let mut nodes = vec![(f64::INFINITY, 0); 2 * size];
+        for (i, leaf) in nodes[size..].iter_mut().enumerate() {
+            leaf.1 = i as u32;
+        }
         for k in (1..size).rev() {
-            winner[k] = Self::leftmost(k, size);
+            nodes[k] = nodes[2 * k];
         }
-        Earliest {
-            times: vec![f64::INFINITY; size],
-            winner,
-            size,
-        }
-    }
-
-    fn leftmost(mut k: usize, size: usize) -> u32 {
-        while k < size {
-            k *= 2;
-        }
-        (k - size) as u32
+        Earliest { nodes, size }
     }
 
     pub fn time(&self, i: usize) -> f64 {
-        self.times[i]
+        self.nodes[self.size + i].0
     }
 
     /// The earliest finite time and its index.
     pub fn first(&self) -> Option<(f64, usize)> {
-        let i = if self.size == 1 {
-            0
-        } else {
-            self.winner[1] as usize
-        };
-        let t = self.times[i];
-        t.is_finite().then_some((t, i))
+        let (t, i) = self.nodes[1];
+        t.is_finite().then_some((t, i as usize))
     }
 
     pub fn set(&mut self, i: usize, t: f64) {
-        if self.times[i] == t {
+        let mut k = self.size + i;
+        if self.nodes[k].0 == t {
             return;
         }
-        self.times[i] = t;
-        let mut k = (self.size + i) / 2;
-        while k >= 1 {
-            let pick = |c: usize| {
-                if c >= self.size {
-                    (c - self.size) as u32
-                } else {
-                    self.winner[c]
-                }
-            };
-            let (left, right) = (pick(2 * k), pick(2 * k + 1));
-            let best = if self.times[right as usize] < self.times[left as usize] {
-                right
-            } else {
-                left
-            };
-            // Above a node whose winner is neither changed nor the updated time, nothing
-            // changes.
-            if best == self.winner[k] && best as usize != i {
+        self.nodes[k].0 = t;
+        while k > 1 {
+            let (left, right) = (self.nodes[k & !1], self.nodes[k | 1]);
+            k /= 2;
+            let best = if right.0 < left.0 { right } else { left };
+            // Where a node keeps its earliest, nothing above it changes.
+            if best == self.nodes[k] {
                 break;
             }
-            self.winner[k] = best;
-            k /= 2;
+            self.nodes[k] = best;
         }
     }
 }

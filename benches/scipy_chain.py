@@ -41,7 +41,7 @@ def run(tol):
     return elapsed, (energy(sol.y[:, -1]) - 0.5) / 0.5, sol.nfev, sol.y[N:, -1]
 
 
-for tol in [float(a) for a in sys.argv[1:]] or [1e-10, 1e-12, 1e-13]:
+for tol in [float(a) for a in sys.argv[1:]] or [1e-10, 1e-11, 1e-12, 1e-13]:
     runs = [run(tol) for _ in range(5)]
     times = [r[0] for r in runs]
     _, err, nfev, v = runs[0]

@@ -32,7 +32,7 @@ pub enum InitArg {
 
 #[derive(Args)]
 pub struct SimulateArgs {
-    /// Number of balls (at least 2; at most 100000 without --force, which take about 75 s and 32 MB; at most 10000000 even with --force).
+    /// Number of balls (at least 2; at most 100000 without --force, which take about 7 s and 25 MB; at most 10000000 even with --force).
     #[arg(long, default_value_t = 100)]
     pub balls: usize,
     /// Exponent of the force law [x]^n of every contact, n > 1.

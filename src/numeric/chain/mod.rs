@@ -118,7 +118,7 @@ use run::{Plan, Record};
 pub const DEFAULT_TOLERANCE: f64 = 1e-14;
 /// Below this a double-precision integration cannot meet its tolerance.
 pub const MIN_TOLERANCE: f64 = 1e-15;
-/// The longest chain simulated without `force`: 100 000 balls take about 75 s and 32 MB
+/// The longest chain simulated without `force`: 100 000 balls take about 7 s and 25 MB
 /// (measured on a 2-core machine, release build).
 pub const MAX_BALLS: usize = 100_000;
 /// The longest chain simulated even with `force`: the state takes about 300 bytes a ball, so

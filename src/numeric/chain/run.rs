@@ -5,6 +5,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::earliest::Earliest;
 use super::model::{Active, Model, Run, Watch};
 use super::setup::{Setup, Start};
 use super::wave_start;
@@ -23,6 +24,13 @@ const GROW: usize = 3;
 /// its dense output have 15 stages, each of which spreads a disturbance by one component,
 /// so 8 balls are always enough for one step.
 const FIRST_MARGIN: usize = 8;
+
+/// Velocities that were of the order of `v_scale` carry rounding errors of a few units of
+/// `f64::EPSILON * v_scale` after the wave has passed, whatever the tolerance: at 100 000
+/// balls and tolerance `1e-15` the balls behind the wave met at up to `1.13e-15` (5 units),
+/// and 33 such meetings just above `atol` were integrated as collisions, each for thousands
+/// of time units. Approaches below this many units are not resolved.
+const ROUNDING: f64 = 16.0;
 
 /// What to record besides the always-kept results.
 pub(super) struct Plan<'a> {
@@ -138,11 +146,10 @@ struct Chain {
     u: Vec<f64>,
     tu: Vec<f64>,
     active: Vec<bool>,
-    /// Pending closings outside the runs; `stamp` invalidates superseded predictions, and
-    /// `predicted` is the time of the valid one.
-    queue: BinaryHeap<Reverse<Closing>>,
+    /// The pending closing of each contact outside the runs (infinite when none); `stamp`
+    /// invalidates superseded predictions in `real_queue`.
+    predicted: Earliest,
     stamp: Vec<u32>,
-    predicted: Vec<f64>,
     /// Whether the valid prediction of each contact is fast enough to be integrated (it
     /// starts a run), and those predictions again, to find the earliest.
     real: Vec<bool>,
@@ -211,31 +218,31 @@ impl Chain {
     /// Predicts when contact `c`, outside the runs, closes.
     fn predict(&mut self, c: usize) {
         self.stamp[c] = self.stamp[c].wrapping_add(1);
-        self.predicted[c] = f64::INFINITY;
         self.real[c] = false;
-        if self.in_runs(c) || !self.sys.model.law[c].present() || !self.sys.is_open(c) {
-            return;
-        }
         let rate = self.rate(c);
-        if rate <= 0.0 {
+        if self.in_runs(c)
+            || !self.sys.model.law[c].present()
+            || !self.sys.is_open(c)
+            || rate <= 0.0
+        {
+            self.predicted.set(c, f64::INFINITY);
             return;
         }
         let t = self.tx[c] + ((self.sys.closing_at[c] - self.x[c]) / rate).max(0.0);
-        self.predicted[c] = t;
-        let closing = Closing {
-            t,
-            contact: c,
-            stamp: self.stamp[c],
-        };
-        self.queue.push(Reverse(closing));
+        self.predicted.set(c, t);
         if rate >= self.resolution {
             self.real[c] = true;
-            self.real_queue.push(Reverse(closing));
+            self.real_queue.push(Reverse(Closing {
+                t,
+                contact: c,
+                stamp: self.stamp[c],
+            }));
         }
     }
 
     fn valid(&self, closing: &Closing) -> bool {
-        closing.stamp == self.stamp[closing.contact] && self.predicted[closing.contact] == closing.t
+        closing.stamp == self.stamp[closing.contact]
+            && self.predicted.time(closing.contact) == closing.t
     }
 
     /// Whether a closing fast enough to be integrated is still to come.
@@ -249,15 +256,13 @@ impl Chain {
         None
     }
 
-    /// The next valid predicted closing, without removing it.
-    fn next_closing(&mut self) -> Option<Closing> {
-        while let Some(&Reverse(next)) = self.queue.peek() {
-            if self.valid(&next) {
-                return Some(next);
-            }
-            self.queue.pop();
-        }
-        None
+    /// The next predicted closing, without removing it.
+    fn next_closing(&self) -> Option<Closing> {
+        self.predicted.first().map(|(t, contact)| Closing {
+            t,
+            contact,
+            stamp: self.stamp[contact],
+        })
     }
 
     /// The earliest time at which something outside the runs changes what the integrator
@@ -267,14 +272,16 @@ impl Chain {
         let n = self.balls();
         for run in &self.sys.runs {
             if run.first >= 1 {
-                t = t.min(self.predicted[run.first - 1]);
+                t = t.min(self.predicted.time(run.first - 1));
             }
             if run.last + 2 <= n {
-                t = t.min(self.predicted[run.last + 2]);
+                t = t.min(self.predicted.time(run.last + 2));
             }
         }
         for &j in &self.sys.tracked {
-            t = t.min(self.predicted[j]).min(self.predicted[j + 1]);
+            t = t
+                .min(self.predicted.time(j))
+                .min(self.predicted.time(j + 1));
         }
         t.min(self.real_pending().unwrap_or(f64::INFINITY))
     }
@@ -493,15 +500,14 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         u: vec![0.0; tracked],
         tu: vec![0.0; tracked],
         active: vec![false; n],
-        queue: BinaryHeap::new(),
+        predicted: Earliest::new(n + 1),
         stamp: vec![0; n + 1],
-        predicted: vec![f64::INFINITY; n + 1],
         real: vec![false; n + 1],
         real_queue: BinaryHeap::new(),
         extra_members: Vec::new(),
         quiet_energy: Sum::default(),
         quiet_momentum: Sum::default(),
-        resolution: atol,
+        resolution: atol.max(ROUNDING * f64::EPSILON * v_scale),
         changed: false,
         params_changed: false,
         switched: false,
@@ -587,6 +593,8 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     let mut duration = setup.end_time.unwrap_or(0.0);
     let m_min = setup.masses.iter().copied().fold(f64::INFINITY, f64::min);
     let mut hits: Vec<EventHit> = Vec::new();
+    // The runs' state after each step, in one buffer for the whole run.
+    let mut z: Vec<f64> = Vec::new();
     let end_time = setup.end_time.unwrap_or(f64::INFINITY);
     progress.stage(&format!("simulating the chain of {n} balls"), n as u64);
     let mut iterations: u64 = 0;
@@ -652,7 +660,10 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
                 }
             }
         }
-        let mut z = solver.as_ref().map_or(Vec::new(), |s| s.state().to_vec());
+        z.clear();
+        if let Some(s) = solver.as_ref() {
+            z.extend_from_slice(s.state());
+        }
         loop {
             let closing = chain.next_closing().filter(|c| c.t <= t);
             let sample = series_order
@@ -661,7 +672,6 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
                 .filter(|&ts| ts <= t);
             match (closing, sample) {
                 (Some(c), s) if s.is_none_or(|ts| c.t < ts) => {
-                    chain.queue.pop();
                     collide_outside(&mut chain, c, &mut record);
                 }
                 (_, Some(ts)) => {
@@ -953,9 +963,9 @@ fn collide_outside(chain: &mut Chain, closing: Closing, record: &mut Record) {
             chain.settle_ball(j, tc);
         }
     }
-    chain.predicted[c] = f64::INFINITY;
     if chain.real[c] {
         // Fast enough to integrate: the balls start a run, with the contact closed.
+        chain.predicted.set(c, f64::INFINITY);
         chain.real[c] = false;
         chain.sys.toggle(c);
         record.closings += 1;
@@ -975,9 +985,12 @@ fn collide_outside(chain: &mut Chain, closing: Closing, record: &mut Record) {
     record.instantaneous += 1;
     if c >= 1 {
         chain.set_outside_velocity(c - 1, wa);
+        chain.predict(c - 1);
     }
+    chain.predict(c);
     if c < n {
         chain.set_outside_velocity(c, wb);
+        chain.predict(c + 1);
     }
 }
 
@@ -999,15 +1012,14 @@ impl Chain {
     }
 
     /// Changes the velocity of ball `j`, outside the runs and already settled, in a
-    /// collision: its bookkeeping, its predictions, and the runs and tracks that see it.
+    /// collision: its bookkeeping, and the runs and tracks that see it. The caller
+    /// predicts its contacts again (once each when both balls of a contact change).
     fn set_outside_velocity(&mut self, j: usize, w: f64) {
         let old = self.v[j];
         self.quiet_energy
             .add(self.ball_energy(j, w) - self.ball_energy(j, old));
         self.quiet_momentum.add(self.sys.model.mass[j] * (w - old));
         self.v[j] = w;
-        self.predict(j);
-        self.predict(j + 1);
         let n = self.balls();
         for run in self.sys.runs.iter_mut() {
             if run.first >= 1 && run.first - 1 == j {
@@ -1081,6 +1093,8 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
         } else {
             chain.settle_ball(j, t);
             chain.set_outside_velocity(j, w);
+            chain.predict(j);
+            chain.predict(j + 1);
         }
     }
 }
@@ -1099,6 +1113,8 @@ fn release(
     duration: f64,
 ) -> usize {
     let mut released = 0;
+    // Compared as forces, so that the power is taken only for a contact released.
+    let level = atol * m_min / duration;
     for r in 0..chain.sys.runs.len() {
         let run = chain.sys.runs[r];
         for c in run.first + 1..=run.last {
@@ -1106,10 +1122,9 @@ fn release(
                 continue;
             }
             let law = chain.sys.model.law[c];
-            let threshold = (atol * m_min / (law.stiffness * duration)).powf(1.0 / law.exponent);
-            if z[run.x(c)] < threshold {
+            if law.force(z[run.x(c)]) < level {
                 chain.sys.toggle(c);
-                chain.sys.closing_at[c] = threshold;
+                chain.sys.closing_at[c] = (level / law.stiffness).powf(1.0 / law.exponent);
                 released += 1;
             }
         }

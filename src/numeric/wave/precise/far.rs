@@ -51,7 +51,7 @@ struct Parameters {
 }
 
 impl Parameters {
-    fn new(digits: usize, spectral_spacing: f64, refine: bool) -> Parameters {
+    fn new(n: f64, digits: usize, spectral_spacing: f64, refine: bool) -> Parameters {
         let digits = digits as f64;
         // Steps in ln v of 2 (1 for the check), and at most 1/32 in t near the start.
         let step = if refine { 1.0 } else { 2.0 };
@@ -60,7 +60,11 @@ impl Parameters {
         if refine {
             max_step /= 2.0;
         }
-        let half_stencil = ((digits + 2.0) / (2.0 * (1.0 / max_step).log10())).ceil() as usize;
+        // The distance to the nearest singularity of ln v: about 1 up to n = 3/2, shrinking
+        // like 1/n^2 as the wave narrows (at n = 3 the stencils of the n = 3/2 rule left the
+        // values good to 2e-28 against a 40-digit wave's; with d = 0.26, to 6e-32).
+        let distance = (1.5 / n).powi(2).min(1.0);
+        let half_stencil = ((digits + 2.0) / (2.0 * (distance / max_step).log10())).ceil() as usize;
         Parameters {
             half_stencil: half_stencil.max(6),
             gauss_points: gauss_points_for(step, digits + 2.0),
@@ -94,8 +98,18 @@ pub(super) fn march(wave: &PreciseWave, reach: f64) -> Result<FarField> {
     let start = core_crossing(wave, START * peak)?;
     let start = (start / QUANTUM).floor() * QUANTUM;
     let stop = Stop::Time(-reach - 1.0);
-    let coarse = run(wave, Parameters::new(digits, spacing, false), start, stop)?;
-    let fine = run(wave, Parameters::new(digits, spacing, true), start, stop)?;
+    let coarse = run(
+        wave,
+        Parameters::new(wave.n, digits, spacing, false),
+        start,
+        stop,
+    )?;
+    let fine = run(
+        wave,
+        Parameters::new(wave.n, digits, spacing, true),
+        start,
+        stop,
+    )?;
     // The two marches stop at their first node past `stop`, so either may end further out:
     // they are compared where both are.
     let common = coarse.end.max(fine.end);

@@ -142,7 +142,10 @@ def test_ctrl_c_stops_a_long_computation():
     # SIGINT arrives while the computation runs with the GIL released in this (main) thread.
     start = time.perf_counter()
     full = solitary._native._rust_seconds_coefficients(60)
-    timer = threading.Timer(0.1 * full, os.kill, (os.getpid(), signal.SIGINT))
+    # At most 50 ms in: the measurement of `full` can be inflated several times over (seen in
+    # CI right after the extension's build), and a timer at a tenth of it then fired after the
+    # computation had already finished.
+    timer = threading.Timer(min(0.1 * full, 0.05), os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     try:
         with pytest.raises(solitary.Interrupted) as caught:

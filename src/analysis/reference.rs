@@ -179,11 +179,6 @@ impl<'a> Measured<'a> {
         max_error(&error, &self.times, &sampled).1
     }
 
-    /// `v_K(t) - v(t)`.
-    pub fn error_at(&self, order: usize, t: f64) -> f64 {
-        (&self.truncations.velocity(order, t) - &self.reference.velocity(t)).to_f64()
-    }
-
     /// `(v_K(t) - v(t)) / v(t)` against the relatively accurate wave; NaN where it has no
     /// value.
     pub fn relative_error_at(&self, order: usize, t: f64) -> f64 {
@@ -200,16 +195,6 @@ impl<'a> Measured<'a> {
             Some((v, _)) => (&(approx - &v) / &v).to_f64(),
             None => f64::NAN,
         }
-    }
-
-    /// The reference's values at the sample times, rounded.
-    pub fn exact(&self) -> Vec<f64> {
-        self.exact.iter().map(Float::to_f64).collect()
-    }
-
-    /// `v_K` at the sample times, rounded.
-    pub fn sampled(&self, order: usize) -> Vec<f64> {
-        self.values.iter().map(|v| v[order].to_f64()).collect()
     }
 }
 

@@ -140,18 +140,19 @@ def test_an_exception_in_the_callback_stops_the_run():
 
 def test_ctrl_c_stops_a_long_computation():
     # SIGINT arrives while the computation runs with the GIL released in this (main) thread.
+    # A process started in the background by a non-interactive shell inherits SIGINT ignored,
+    # and Python then leaves it ignored: install the handler a terminal would have.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     start = time.perf_counter()
     full = solitary._native._rust_seconds_coefficients(60)
-    # At most 50 ms in: the measurement of `full` can be inflated several times over (seen in
-    # CI right after the extension's build), and a timer at a tenth of it then fired after the
-    # computation had already finished.
-    timer = threading.Timer(min(0.1 * full, 0.05), os.kill, (os.getpid(), signal.SIGINT))
+    timer = threading.Timer(0.1 * full, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     try:
         with pytest.raises(solitary.Interrupted) as caught:
             solitary.coefficients(60)
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     elapsed = time.perf_counter() - start - full
     assert isinstance(caught.value.__cause__, KeyboardInterrupt)
     assert str(caught.value) == "interrupted"

@@ -16,7 +16,7 @@ pub use precise::PreciseTruncations;
 use serde::Serialize;
 
 use super::EvalError;
-use super::sum::terms::{ExactTerms, e_of, exact_e_squared, term_coefficients};
+use super::sum::terms::{ExactTerms, checked_e, exact_e_squared, term_coefficients};
 use crate::bignum::fixed::{Fixed, gauss_legendre};
 use crate::engine::param::Parameterization;
 use crate::error::Result;
@@ -170,14 +170,7 @@ pub struct Formula {
 impl Formula {
     /// The series truncated after `V_2K` (`K <= c.order()`) at exponent `n > 1`.
     pub fn new(c: &(impl ExactTerms + ?Sized), order: usize, n: f64) -> Result<Formula> {
-        let e = e_of(c.param(), n)?;
-        if order > c.order() {
-            return Err(EvalError::OrderNotComputed {
-                order,
-                computed: c.order(),
-            }
-            .into());
-        }
+        let e = checked_e(c, order, n)?;
         let exponent = assemble(c, order, n);
         if exponent.iter().any(|x| !x.is_finite()) {
             return Err(EvalError::ExponentOverflow { n, order }.into());

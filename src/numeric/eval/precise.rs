@@ -8,10 +8,9 @@
 //! exponential are formed in the working precision plus the bits that cancellation inside a
 //! term can cost over the times asked.
 
-use super::EvalError;
 use crate::bignum::float::Float;
 use crate::error::Result;
-use crate::numeric::sum::terms::{ExactTerms, e_of, exact_e_squared, term_coefficients};
+use crate::numeric::sum::terms::{ExactTerms, checked_e, exact_e_squared, term_coefficients};
 
 /// The terms of every truncation up to one order at one `n`.
 #[derive(Clone, Debug)]
@@ -31,14 +30,7 @@ impl PreciseTruncations {
         bits: usize,
         reach: f64,
     ) -> Result<PreciseTruncations> {
-        e_of(c.param(), n)?;
-        if order > c.order() {
-            return Err(EvalError::OrderNotComputed {
-                order,
-                computed: c.order(),
-            }
-            .into());
-        }
+        checked_e(c, order, n)?;
         let (_, fixed) = term_coefficients(c, order, &exact_e_squared(c.param(), n));
         let guard = fixed
             .iter()

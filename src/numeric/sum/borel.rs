@@ -17,10 +17,9 @@ use super::laplace::{END, RealPole, integral};
 use super::mp::{self, Mp};
 use super::pade::{Pade, approximants, horner};
 use super::roots::roots;
-use super::terms::{ExactTerms, e_of, exact_e_squared, raw_ratio};
+use super::terms::{ExactTerms, checked_e, exact_e_squared, raw_ratio};
 use crate::bignum::Int;
 use crate::error::Result;
-use crate::numeric::EvalError;
 use crate::numeric::eval::Refusal;
 
 /// Fewer orders than this leave too short a Padé table to compare neighbours.
@@ -40,14 +39,7 @@ pub struct Series {
 impl Series {
     /// The terms through `order` at exponent `n`.
     pub fn new(c: &(impl ExactTerms + ?Sized), order: usize, n: f64) -> Result<Series> {
-        e_of(c.param(), n)?;
-        if order > c.order() {
-            return Err(EvalError::OrderNotComputed {
-                order,
-                computed: c.order(),
-            }
-            .into());
-        }
+        checked_e(c, order, n)?;
         let x = mp::from_rat(&exact_e_squared(c.param(), n));
         let mut powers = vec![mp::from_f64(1.0)];
         let p = (0..=order)

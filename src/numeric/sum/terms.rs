@@ -55,6 +55,20 @@ impl ExactTerms for Coefficients {
     }
 }
 
+/// `e` at `n`, once `n` and the truncation `order` (at most what `c` holds) are checked: what
+/// every evaluation of the terms through `order` needs first.
+pub fn checked_e(c: &(impl ExactTerms + ?Sized), order: usize, n: f64) -> Result<f64> {
+    let e = e_of(c.param(), n)?;
+    if order > c.order() {
+        return Err(EvalError::OrderNotComputed {
+            order,
+            computed: c.order(),
+        }
+        .into());
+    }
+    Ok(e)
+}
+
 /// `x = e^2` exactly where the parameterisation allows it: `(n-1)/(n+1)` and `n-1` from the
 /// binary value of `n`; for `n = exp(e^2)` the square of the rounded `e = sqrt(ln n)`.
 ///
@@ -139,14 +153,7 @@ pub struct Terms {
 impl Terms {
     /// `T_0 .. T_order` at exponent `n > 1`.
     pub fn new(c: &(impl ExactTerms + ?Sized), order: usize, n: f64) -> Result<Terms> {
-        let e = e_of(c.param(), n)?;
-        if order > c.order() {
-            return Err(EvalError::OrderNotComputed {
-                order,
-                computed: c.order(),
-            }
-            .into());
-        }
+        let e = checked_e(c, order, n)?;
         let (bits, exact) = term_coefficients(c, order, &exact_e_squared(c.param(), n));
         let rounded: Vec<Vec<f64>> = exact
             .iter()

@@ -96,9 +96,10 @@ pub fn study(c: &Coefficients, n: f64) -> Result<TruncationStudy> {
     let core_t = CORE_TAU / e;
     let times = core_times(e);
     let orders: Vec<usize> = (0..=c.order()).collect();
-    let (reference, measured) = measure(c, n, &orders, &times, MAX_DIGITS)?;
+    let (measured, rows) = measure(c, n, &orders, &times, MAX_DIGITS)?;
+    let reference = measured.reference();
     let peak = reference.peak();
-    let rows: Vec<TruncationRow> = measured
+    let rows: Vec<TruncationRow> = rows
         .iter()
         .zip(&orders)
         .map(|(row, &order)| {

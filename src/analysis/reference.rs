@@ -126,8 +126,8 @@ impl Reference {
 }
 
 /// Every truncation `K = 0 ..= order` held against a [`Reference`] on sample times.
-pub struct Measured<'a> {
-    reference: &'a Reference,
+pub struct Measured {
+    reference: Reference,
     truncations: PreciseTruncations,
     times: Vec<f64>,
     exact: Vec<Float>,
@@ -135,15 +135,15 @@ pub struct Measured<'a> {
     values: Vec<Vec<Float>>,
 }
 
-impl<'a> Measured<'a> {
+impl Measured {
     /// The truncations up to `order` at the reference's `n`, sampled at `times` (increasing,
     /// from 0: both waves are even).
     pub fn new(
         c: &(impl ExactTerms + ?Sized),
         order: usize,
-        reference: &'a Reference,
+        reference: Reference,
         times: &[f64],
-    ) -> Result<Measured<'a>> {
+    ) -> Result<Measured> {
         let reach = times.iter().fold(0.0, |m: f64, t| m.max(t.abs()));
         let truncations =
             PreciseTruncations::new(c, order, reference.n(), reference.bits(), reach)?;
@@ -175,8 +175,23 @@ impl<'a> Measured<'a> {
             (&Float::from_f64(approx(t), self.reference.bits()) - &self.reference.velocity(t))
                 .to_f64()
         };
-        let sampled: Vec<f64> = self.times.iter().map(|&t| error(t)).collect();
+        let bits = self.reference.bits();
+        let sampled: Vec<f64> = self
+            .times
+            .iter()
+            .zip(&self.exact)
+            .map(|(&t, x)| (&Float::from_f64(approx(t), bits) - x).to_f64())
+            .collect();
         max_error(&error, &self.times, &sampled).1
+    }
+
+    pub fn reference(&self) -> &Reference {
+        &self.reference
+    }
+
+    /// The reference's values at the sample times, rounded.
+    pub fn exact(&self) -> Vec<f64> {
+        self.exact.iter().map(Float::to_f64).collect()
     }
 
     /// `(v_K(t) - v(t)) / v(t)` against the relatively accurate wave; NaN where it has no

@@ -187,13 +187,11 @@ pub fn validate(
     };
     progress.advance(1);
     checkpoint(progress)?;
-    let (reference, rows) = measure(c, n, orders, &times, MAX_REFERENCE_DIGITS)?;
+    let (measured, rows) = measure(c, n, orders, &times, MAX_REFERENCE_DIGITS)?;
+    let reference = measured.reference();
     progress.advance(2);
     let nest = Nesterenko::new(n)?;
-    let exact: Vec<f64> = times
-        .iter()
-        .map(|&t| reference.velocity(t).to_f64())
-        .collect();
+    let exact = measured.exact();
     let against_simulation = |v: &dyn Fn(f64) -> f64, s: &Simulated| {
         let max = times
             .iter()
@@ -223,7 +221,6 @@ pub fn validate(
             ..row
         });
     }
-    let measured = Measured::new(c, 0, &reference, &times)?;
     let (max_sim, relative_sim) = sim
         .as_ref()
         .map(|s| against_simulation(&|t| nest.velocity(t), s))
@@ -283,12 +280,12 @@ pub fn measure(
     orders: &[usize],
     times: &[f64],
     max_digits: usize,
-) -> Result<(Reference, Vec<Row>)> {
+) -> Result<(Measured, Vec<Row>)> {
     let top = orders.iter().copied().max().unwrap_or(0);
     let mut digits = MIN_DIGITS;
     loop {
-        let reference = Reference::new(n, digits)?;
-        let measured = Measured::new(c, top, &reference, times)?;
+        let measured = Measured::new(c, top, Reference::new(n, digits)?, times)?;
+        let reference = measured.reference();
         let floor = reference.accuracy() * reference.peak();
         let rows: Vec<Row> = orders
             .iter()
@@ -314,10 +311,11 @@ pub fn measure(
             .map(|r| r.max_error_wave)
             .filter(|e| e.is_finite())
             .fold(f64::INFINITY, f64::min);
+        let peak = reference.peak();
         if rows.iter().all(|r| r.resolved) || digits >= max_digits {
-            return Ok((reference, rows));
+            return Ok((measured, rows));
         }
-        let needed = (-(smallest / reference.peak()).log10()).ceil() as usize + 4;
+        let needed = (-(smallest / peak).log10()).ceil() as usize + 4;
         digits = needed.max(digits + 16).min(max_digits);
     }
 }

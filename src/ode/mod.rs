@@ -567,6 +567,10 @@ impl Dop853 {
             if landing {
                 h = t_end - t0;
             }
+            if landing && h < MIN_STEP_RELATIVE * t0.abs() {
+                self.sliver(sys, t0, t_end);
+                return Ok(true);
+            }
             let out_of_steps = self.stats.steps + self.stats.rejected >= self.options.max_steps;
             if out_of_steps || h.is_nan() || h < MIN_STEP_RELATIVE * t0.abs() || t0 + h == t0 {
                 // Leave the integrator at the start of the failed step.
@@ -612,6 +616,37 @@ impl Dop853 {
             };
             self.h = h / shrink.min(1.0 / MIN_GROWTH);
         }
+    }
+
+    /// Lands on `t_end`, closer to `t0` than the smallest step (a time the caller predicted,
+    /// a rounding away), by an Euler step: its error, `h^2 |y''| / 2`, is far below any
+    /// tolerance. The dense output of the sliver is the straight line.
+    fn sliver<S: System>(&mut self, sys: &mut S, t0: f64, t_end: f64) {
+        let dim = self.dim;
+        let h = t_end - t0;
+        for ((y1, &y0), &f0) in self.trial[..dim].iter_mut().zip(&self.y_prev).zip(&self.k) {
+            *y1 = y0 + h * f0;
+        }
+        sys.rhs(
+            t_end,
+            &self.trial,
+            &mut self.k[FSAL * dim..(FSAL + 1) * dim],
+        );
+        self.stats.rhs_evaluations += 1;
+        std::mem::swap(&mut self.y, &mut self.trial);
+        self.t_prev = t0;
+        self.t = t_end;
+        self.stats.steps += 1;
+        self.dense.fill(0.0);
+        for (i, p) in self.dense[..dim * DENSE_TERMS]
+            .chunks_exact_mut(DENSE_TERMS)
+            .enumerate()
+        {
+            p[0] = self.y_prev[i];
+            p[1] = self.y[i] - self.y_prev[i];
+        }
+        (self.dense_t0, self.dense_h, self.dense_end) = (t0, h, t_end);
+        self.dense_ready = true;
     }
 
     /// Computes the stages of a step of size `h` from `(t0, y_prev)` (with `k[0]` already

@@ -228,6 +228,35 @@ fn adaptive_run_is_accurate_between_steps_too() {
     assert!(stats.steps > 20 && stats.steps < 400, "{stats:?}");
 }
 
+/// A caller may ask to land a rounding past the current time (the chain does, at a closing
+/// it predicted there); that used to fail as a step below the smallest one.
+#[test]
+fn a_landing_closer_than_the_smallest_step_is_taken() {
+    let mut sys = smooth;
+    let options = Options {
+        rtol: 1e-12,
+        atol: 1e-12,
+        ..Options::default()
+    };
+    let mut solver = Dop853::new(&mut sys, 0.0, &smooth_exact(0.0), options).unwrap();
+    while solver.advance(&mut sys, 5.0).unwrap() != Advance::Reached {}
+    let before = solver.state().to_vec();
+    let t_end = 5.0 + 8.0 * f64::EPSILON * 5.0;
+    assert_eq!(solver.advance(&mut sys, t_end).unwrap(), Advance::Reached);
+    assert_eq!(solver.t(), t_end);
+    let exact = smooth_exact(t_end);
+    for i in 0..2 {
+        let error = (solver.state()[i] - exact[i]).abs();
+        assert!(error < 1e-10, "component {i}: {error}");
+        // The sliver's dense output joins its ends.
+        let dense = solver.dense(&mut sys);
+        assert_eq!(dense.component(i, 5.0), before[i]);
+        assert_eq!(dense.component(i, t_end), solver.state()[i]);
+    }
+    // And the integration goes on from there.
+    assert!(solver.advance(&mut sys, 6.0).is_ok());
+}
+
 #[test]
 fn blow_up_is_a_numeric_error() {
     // y' = y^2, y(0) = 1 leaves every bound at t = 1.

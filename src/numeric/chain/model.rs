@@ -197,6 +197,9 @@ pub(super) struct Active {
     pub runs: Vec<Run>,
     /// The event functions of the current state, in order.
     pub watches: Vec<Watch>,
+    /// Where each watch reads the state (a contact's compression) or the derivative (a
+    /// ball's acceleration), found once per change of the runs rather than at every step.
+    slots: Vec<usize>,
     /// Balls whose displacement is integrated (for position output), and where in the state.
     pub tracked: Vec<usize>,
     pub tracked_offset: usize,
@@ -217,6 +220,7 @@ impl Active {
             closing_at: vec![0.0; contacts],
             runs: Vec::new(),
             watches: Vec::new(),
+            slots: Vec::new(),
             tracked: Vec::new(),
             tracked_offset: 0,
             tracked_outside: Vec::new(),
@@ -255,6 +259,13 @@ impl Active {
                     self.watches.push(Watch::Peak(j));
                 }
             }
+        }
+        self.slots.clear();
+        for &watch in &self.watches {
+            self.slots.push(match watch {
+                Watch::Contact(c) => self.run_of(c.saturating_sub(1)).x(c),
+                Watch::Peak(j) => self.run_of(j).v(j),
+            });
         }
         let longest = self.runs.iter().map(Run::contacts).max().unwrap_or(0);
         self.forces.resize(longest, 0.0);
@@ -356,20 +367,11 @@ impl System for Active {
 
     /// Contacts from the state, peaks from the accelerations already in the derivative.
     fn event_values(&self, _t: f64, y: &[f64], dy: &[f64], out: &mut [f64]) {
-        let mut k = 0;
-        for run in &self.runs {
-            for c in run.first..=run.last + 1 {
-                if self.model.law[c].present() {
-                    out[k] = y[run.x(c)] - self.closing_at[c];
-                    k += 1;
-                }
-            }
-            for j in run.first..=run.last {
-                if self.model.peaks[j] {
-                    out[k] = dy[run.v(j)];
-                    k += 1;
-                }
-            }
+        for ((o, watch), &slot) in out.iter_mut().zip(&self.watches).zip(&self.slots) {
+            *o = match *watch {
+                Watch::Contact(c) => y[slot] - self.closing_at[c],
+                Watch::Peak(_) => dy[slot],
+            };
         }
     }
 

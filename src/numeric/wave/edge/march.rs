@@ -46,6 +46,8 @@ pub(crate) struct Setup<'a, T> {
     /// (unless `full_margin`) until it is a delay and a stencil further, whichever is first.
     pub(crate) margin: f64,
     pub(crate) full_margin: bool,
+    /// The delay and a stencil (or more) that the grid goes on beyond the reported end.
+    pub(crate) span: f64,
     pub(crate) tolerance: f64,
     pub(crate) max_sweeps: usize,
     pub(crate) max_nodes: usize,
@@ -69,6 +71,13 @@ pub(crate) struct Setup<'a, T> {
     /// New nodes are put on multiples of this (so that nodes, their differences and
     /// `t ± 1` are exact), or anywhere.
     pub(crate) quantum: Option<f64>,
+    /// A first guess of `ln v`, at increasing times: beyond the frontier the first sweep
+    /// takes it where it reaches instead of the frontier's parabola. The parabola is poor a
+    /// delay beyond the frontier, where the `rho` that a new `l` needs at the bottom of its
+    /// integral are first computed; with a tolerance far below `f64`'s and those `rho`
+    /// computed once a sweep, the first sweep's errors then grew to `ln v` being wrong by
+    /// several units (n = 3/2, 20 digits, out to t = -7.7), from where the sweeps diverged.
+    pub(crate) prior: Option<(&'a [f64], &'a [f64])>,
 }
 
 /// The converged march, in outward order.
@@ -78,7 +87,8 @@ pub(crate) struct Solution<T> {
     pub(crate) rho: Vec<T>,
     /// Index of the start node (the last spectral one).
     pub(crate) start: usize,
-    /// Index of the last reported node.
+    /// Index of the last reported node; `rho` is final from `q` nodes above `start` to `q`
+    /// beyond `end`.
     pub(crate) end: usize,
     /// Sweeps after the first (grid-building) one.
     pub(crate) sweeps: usize,
@@ -135,6 +145,7 @@ struct March<T> {
     fuzzy: f64,
     lag: Option<usize>,
     quantum: Option<f64>,
+    prior: Option<(Vec<f64>, Vec<f64>)>,
     t: Vec<f64>,
     l: Vec<T>,
     rho: Vec<T>,
@@ -219,10 +230,11 @@ pub(crate) fn solve<T: Real>(setup: &Setup<T>) -> Result<Solution<T>> {
         }
         std::mem::swap(&mut x, &mut next);
     };
-    // rho consistent with the final l, for the report.
+    // rho consistent with the final l, for the report and a stencil either side of it (so
+    // that values near its ends can be interpolated from centred stencils).
     march.sweep += 1;
     march.frontier = len - 1;
-    for j in march.start..=end {
+    for j in march.start.saturating_sub(march.q)..=(end + march.q).min(len - 1) {
         let value = march.compute_rho(j)?.0;
         march.set_rho(j, value);
     }
@@ -253,6 +265,7 @@ impl<T: Real> March<T> {
             fuzzy: setup.fuzzy,
             lag: setup.lag,
             quantum: setup.quantum,
+            prior: setup.prior.map(|(t, l)| (t.to_vec(), l.to_vec())),
             t: setup.data_t.to_vec(),
             l: setup.data_l.to_vec(),
             rho: vec![zero.lift(f64::NAN); len],
@@ -286,8 +299,7 @@ impl<T: Real> March<T> {
             // Everything beyond the frontier is only a guess, refreshed from each new value.
             let (slope, curvature) = self.frontier_shape();
             for j in k + 1..self.t.len() {
-                let dt = self.t[j] - self.t[k];
-                let guess = value.clone() + value.lift(dt * (slope + 0.5 * curvature * dt));
+                let guess = self.guess(self.t[j], slope, curvature);
                 self.set_l(j, guess);
             }
             let value = value.to_f64();
@@ -304,11 +316,10 @@ impl<T: Real> March<T> {
                 Some(e) => {
                     let depth = self.l[e].to_f64() - value;
                     let span = self.t[e] - self.t[k];
-                    let reach = 1.0 + 2.0 * (self.q as f64 + 1.0) * self.max_step;
                     let done = if setup.full_margin {
-                        depth > setup.margin && span > reach
+                        depth > setup.margin && span > setup.span
                     } else {
-                        depth > setup.margin || span > reach
+                        depth > setup.margin || span > setup.span
                     };
                     if done {
                         break;
@@ -417,8 +428,7 @@ impl<T: Real> March<T> {
             None => h,
         };
         let t = last - h;
-        let dt = t - tf;
-        let guess = self.l[f].clone() + self.zero.lift(dt * (front_slope + 0.5 * curvature * dt));
+        let guess = self.guess(t, front_slope, curvature);
         if !(t.is_finite() && guess.is_finite() && t < last) {
             return Err(WaveError::BadValue {
                 what: "the leading-edge slope",
@@ -439,6 +449,21 @@ impl<T: Real> March<T> {
         self.top_basis.push(None);
         self.bottom_basis.push(None);
         Ok(())
+    }
+
+    /// The first guess of `l` at `t` beyond the frontier: the prior where it reaches, else the
+    /// frontier's parabola (`slope` and `curvature` from [`March::frontier_shape`]).
+    fn guess(&self, t: f64, slope: f64, curvature: f64) -> T {
+        if let Some(l) = self
+            .prior
+            .as_ref()
+            .and_then(|(x, y)| super::interpolate(x, y, t).ok())
+        {
+            return self.zero.lift(l);
+        }
+        let f = self.frontier;
+        let dt = t - self.t[f];
+        self.l[f].clone() + self.zero.lift(dt * (slope + 0.5 * curvature * dt))
     }
 
     /// The nodes of the interpolant on interval `m`.

@@ -308,6 +308,7 @@ impl Wave {
             stop,
             margin: MARGIN,
             full_margin: false,
+            span: 1.0 + 2.0 * (HALF_STENCIL as f64 + 1.0) * h0,
             tolerance: options.tolerance,
             max_sweeps: options.max_sweeps,
             max_nodes: MAX_NODES,
@@ -316,6 +317,7 @@ impl Wave {
             lag: Some(3),
             mixing_floor: 1e-13,
             quantum: None,
+            prior: None,
         };
         let solution = march::solve(&setup)?;
         let range = solution.start..=solution.end;

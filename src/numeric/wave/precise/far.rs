@@ -12,10 +12,10 @@
 use super::PreciseWave;
 use crate::bignum::float::Float;
 use crate::error::Result;
-use crate::numeric::wave::WaveError;
 use crate::numeric::wave::edge::local_stencil;
 use crate::numeric::wave::edge::march::{self, Setup, Stop};
 use crate::numeric::wave::edge::quadrature::Interpolant;
+use crate::numeric::wave::{Depth, EdgeOptions, Wave, WaveError};
 
 /// New nodes lie on multiples of this.
 const QUANTUM: f64 = 1.0 / (1u64 << 40) as f64;
@@ -27,7 +27,8 @@ const OVERLAP_FLOOR: f64 = 1e-6;
 /// 20 000 nodes took 1 GiB).
 pub(super) const MAX_NODES: usize = 4_000;
 
-/// The marched leading edge, `t` increasing from `end` to `start`.
+/// The marched leading edge, `t` increasing from a stencil beyond `end` to a stencil above
+/// the start.
 #[derive(Clone, Debug)]
 pub(super) struct FarField {
     t: Vec<f64>,
@@ -74,6 +75,11 @@ impl Parameters {
             tolerance: 10f64.powf(-(digits + 1.0)),
         }
     }
+
+    /// A delay and a stencil: the grid's extent beyond the reported end.
+    fn span(&self) -> f64 {
+        1.0 + 2.0 * (self.half_stencil as f64 + 1.0) * self.max_step
+    }
 }
 
 /// The fewest Gauss–Legendre points whose error for `exp` of a function changing by `step`
@@ -90,48 +96,61 @@ fn gauss_points_for(step: f64, digits: f64) -> usize {
         .unwrap_or(200)
 }
 
-/// Marches from the core out to `reach` (and `reach + 1` for `R`), twice.
-pub(super) fn march(wave: &PreciseWave, reach: f64) -> Result<FarField> {
+/// Marches from the core out to `reach` (and `reach + 1` for `R`), twice, the first guess
+/// from `double`'s leading edge.
+pub(super) fn march(wave: &PreciseWave, double: &Wave, reach: f64) -> Result<FarField> {
     let digits = wave.digits + super::DISCRETISATION_GUARD - 2;
     let spacing = 0.5 / wave.cosine.m as f64;
     let peak = wave.peak_velocity.to_f64();
     let start = core_crossing(wave, START * peak)?;
     let start = (start / QUANTUM).floor() * QUANTUM;
     let stop = Stop::Time(-reach - 1.0);
-    let coarse = run(
-        wave,
-        Parameters::new(wave.n, digits, spacing, false),
-        start,
-        stop,
-    )?;
-    let fine = run(
-        wave,
-        Parameters::new(wave.n, digits, spacing, true),
-        start,
-        stop,
-    )?;
-    // The two marches stop at their first node past `stop`, so either may end further out:
-    // they are compared where both are.
-    let common = coarse.end.max(fine.end);
-    let agreement = coarse
-        .t
-        .iter()
-        .zip(&coarse.ln_v)
-        .filter(|(t, _)| **t >= common)
-        .map(|(&t, l)| {
-            let other = fine.ln_velocity(&Float::from_f64(t, wave.bits))?;
-            Ok(((l - &other).abs() / &l.abs()).to_f64())
+    let values = Parameters::new(wave.n, digits, spacing, false);
+    let check = Parameters::new(wave.n, digits, spacing, true);
+    // The end of a grid spoils `ln v` within about two delays of it, so both grids go on
+    // equally far: with its own, shorter, span the check's `ln v` was off by 2e-28 at t = -5
+    // (n = 3/2, 32 digits), where the values' was good to 1e-33 and its `R` to 1e-37.
+    let span = values.span().max(check.span());
+    // Beyond the grid of a guess the march falls back on extrapolation (where the
+    // double-precision edge fails or ends).
+    let edge = double
+        .leading_edge(&EdgeOptions {
+            depth: Depth::Time(-reach - 1.0 - span - 1.0),
+            ..EdgeOptions::default()
         })
-        .collect::<Result<Vec<f64>>>()?
-        .into_iter()
-        .fold(0.0, f64::max);
+        .ok();
+    let prior = edge.as_ref().map(|e| (&e.t[..], &e.ln_v[..]));
+    let coarse = run(wave, values, start, stop, span, prior)?;
+    let fine = run(wave, check, start, stop, span, prior)?;
+    // Compared where the values are read: `v` on `[end + 1, start]` and `R` on `[end, start]`
+    // (beyond `end + 1` `ln v` only enters `R`, with a weight that falls a delay), `end` the
+    // nearer of the two ends, at the values' nodes and halfway between (where their
+    // interpolation errs most); as relative errors of `v` and `R` themselves (`|d ln v|`).
+    let common = coarse.end.max(fine.end);
+    let bits = wave.bits;
+    let mut agreement = 0.0_f64;
+    let halfway = coarse.t.windows(2).map(|w| 0.5 * (w[0] + w[1]));
+    for t in coarse.t.iter().copied().chain(halfway) {
+        if t > start {
+            continue;
+        }
+        let s = Float::from_f64(t, bits);
+        if t >= common {
+            let gap = &coarse.ln_compression(&s)? - &fine.ln_compression(&s)?;
+            agreement = agreement.max(gap.abs().to_f64());
+        }
+        if t >= common + 1.0 {
+            let gap = &coarse.ln_velocity(&s)? - &fine.ln_velocity(&s)?;
+            agreement = agreement.max(gap.abs().to_f64());
+        }
+    }
     let mut overlap = 0.0_f64;
     for (&t, l) in coarse.t.iter().zip(&coarse.ln_v) {
         let core = wave
             .cosine
-            .evaluate(&wave.velocity, &Float::from_f64(t, wave.bits));
+            .evaluate(&wave.velocity, &Float::from_f64(t, bits));
         if core.to_f64() >= OVERLAP_FLOOR * peak && t <= start {
-            let relative = (&(l - &core.ln()).exp() - &Float::from_i64(1, wave.bits)).abs();
+            let relative = (&(l - &core.ln()).exp() - &Float::from_i64(1, bits)).abs();
             overlap = overlap.max(relative.to_f64());
         }
     }
@@ -142,7 +161,14 @@ pub(super) fn march(wave: &PreciseWave, reach: f64) -> Result<FarField> {
     })
 }
 
-fn run(wave: &PreciseWave, p: Parameters, start: f64, stop: Stop) -> Result<FarField> {
+fn run(
+    wave: &PreciseWave,
+    p: Parameters,
+    start: f64,
+    stop: Stop,
+    span: f64,
+    prior: Option<(&[f64], &[f64])>,
+) -> Result<FarField> {
     let bits = wave.bits;
     let h0 = p.max_step;
     let count = ((1.0 + (2 * p.half_stencil + 3) as f64 * h0) / h0).ceil() as usize;
@@ -176,6 +202,7 @@ fn run(wave: &PreciseWave, p: Parameters, start: f64, stop: Stop) -> Result<FarF
         stop,
         margin: p.cut,
         full_margin: false,
+        span,
         tolerance: p.tolerance,
         max_sweeps: 400,
         max_nodes: MAX_NODES,
@@ -184,12 +211,18 @@ fn run(wave: &PreciseWave, p: Parameters, start: f64, stop: Stop) -> Result<FarF
         lag: None,
         mixing_floor: 1e3 * p.tolerance,
         quantum: Some(QUANTUM),
+        prior,
     };
     let solution = march::solve(&setup)?;
-    let range = solution.start..=solution.end;
+    // A stencil either side, so that values near the ends come from centred stencils: a
+    // one-sided one put R(4) off by 4e-36 (n = 3/2, 32 digits), ten times the march's error,
+    // and ln v halfway between the start and the next node by 5e-36.
+    let above = solution.start.saturating_sub(p.half_stencil);
+    let beyond = (solution.end + p.half_stencil).min(solution.t.len() - 1);
+    let range = above..=beyond;
     let t: Vec<f64> = solution.t[range.clone()].iter().rev().copied().collect();
     Ok(FarField {
-        end: t[0],
+        end: solution.t[solution.end],
         t,
         ln_v: solution.l[range.clone()].iter().rev().cloned().collect(),
         ln_r: solution.rho[range].iter().rev().cloned().collect(),
@@ -240,6 +273,14 @@ impl FarField {
     }
 
     fn interpolate(&self, y: &[Float], s: &Float) -> Result<Float> {
+        if s.to_f64() < self.end {
+            return Err(WaveError::OutsideDomain {
+                t: s.to_f64(),
+                from: self.end,
+                to: self.t[self.t.len() - 1],
+            }
+            .into());
+        }
         let (lo, width) = local_stencil(&self.t, s.to_f64(), self.half_stencil)?;
         let p = Interpolant::new(&self.t[lo..lo + width], s);
         Ok(p.eval(&y[lo..lo + width], s))

@@ -118,8 +118,9 @@ pub struct Accuracy {
     pub grid_agreement: f64,
     /// Newton steps on the two grids.
     pub newton_steps: usize,
-    /// The far field, if marched: `max |ln v_1 - ln v_2| / |ln v|` between the march and one
-    /// with half the steps, over the reported nodes.
+    /// The far field, if marched: the largest relative difference of `v` and of `R`
+    /// (`|ln v_1 - ln v_2|`) between the march and one with half the steps, over the nodes
+    /// where each is read (`v` out to the domain, `R` a delay further).
     pub edge_agreement: Option<f64>,
     /// The far field against the core, relative, where `v` is at least `1e-6` of its peak.
     pub overlap: Option<f64>,
@@ -195,7 +196,7 @@ impl PreciseWave {
         let second = solve_core(&double, &n_exact, finer, target)?;
         let mut wave = finish(&n_exact, digits, &first, second)?;
         if options.reach > wave.domain() {
-            let far = far::march(&wave, options.reach)?;
+            let far = far::march(&wave, &double, options.reach)?;
             wave.accuracy.edge_agreement = Some(far.agreement);
             wave.accuracy.overlap = Some(far.overlap);
             wave.far = Some(far);

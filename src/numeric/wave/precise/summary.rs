@@ -98,7 +98,7 @@ impl fmt::Display for PreciseSummary {
         if let (Some(edge), Some(overlap)) = (acc.edge_agreement, acc.overlap) {
             writeln!(
                 f,
-                "far field              two marches agree to {edge:.1e} in ln v (relative), the core to {overlap:.1e}"
+                "far field              two marches agree to {edge:.1e} in v and R (relative), the core to {overlap:.1e}"
             )?;
         }
         let at = &self.at;

@@ -78,3 +78,109 @@ fn the_far_field_at_few_digits_continues_the_core() {
     let expected = double.velocity_at(2.5).ln();
     assert!((ln_v - expected).abs() < 1e-7, "{ln_v} vs {expected}");
 }
+
+/// Out to `MAX_REACH`: the far field once failed to converge (n = 3/2, 20 digits, t = 5 and
+/// 6) or converged to nonsense (16 digits, t = 6) from a first sweep that extrapolated a
+/// delay ahead; here against the double-precision edge, good to about `1e-12` in `ln v`
+/// there. (Release build: 1.5 s.)
+#[test]
+fn the_far_field_reaches_max_reach() {
+    let w = PreciseWave::solve(
+        1.5,
+        &PreciseOptions {
+            digits: 8,
+            reach: MAX_REACH,
+        },
+    )
+    .unwrap();
+    assert!(w.domain() >= MAX_REACH, "domain {}", w.domain());
+    let edge = super::super::solve(1.5)
+        .unwrap()
+        .leading_edge(&EdgeOptions::default())
+        .unwrap();
+    for t in [5.0, 5.5, MAX_REACH] {
+        let ln_v = w.ln_velocity(t).unwrap().to_f64();
+        let expected = edge.ln_velocity_at(-t).unwrap();
+        assert!(
+            (ln_v - expected).abs() < 1e-10,
+            "t = {t}: {ln_v} vs {expected}"
+        );
+    }
+    let agreement = w.accuracy().edge_agreement.unwrap();
+    assert!(agreement < 1e-12, "{agreement:e}");
+}
+
+/// The cases that failed. `cargo test --release -- --ignored far_field_at_16_and_20_digits`
+/// (release build: 20 s).
+#[test]
+#[ignore]
+fn the_far_field_at_16_and_20_digits() {
+    for (digits, reach) in [(16, 6.0), (20, 5.0), (20, 6.0)] {
+        let w = PreciseWave::solve(1.5, &PreciseOptions { digits, reach }).unwrap();
+        let agreement = w.accuracy().edge_agreement.unwrap();
+        println!("{digits} digits, reach {reach}: agreement {agreement:.1e}");
+        assert!(w.domain() >= reach);
+        assert!(
+            agreement < 10f64.powi(-(digits as i32) - 2),
+            "{agreement:e}"
+        );
+    }
+}
+
+/// The two marches' agreement against the error of the values themselves, measured against a
+/// 40-digit wave, where `v` and `R` are read: it must neither miss the error (it is the
+/// difference of two discretisations, the values' and a finer one) nor exaggerate it (the
+/// check's narrower stencils and shorter grid once put it at 5e-28 while the values were good
+/// to 5e-37). `cargo test --release -- --ignored agreement_measures` (release build: n = 3/2
+/// about 2 minutes; n = 3 is `agreement_measures_the_error_at_n_3`).
+fn agreement_measures_the_error(n: f64) {
+    let reach = 4.0;
+    let w = PreciseWave::solve(n, &PreciseOptions { digits: 32, reach }).unwrap();
+    // Marched a delay further, so that the end of its grid is far from where it is read.
+    let reference = PreciseWave::solve(
+        n,
+        &PreciseOptions {
+            digits: 40,
+            reach: reach + 1.0,
+        },
+    )
+    .unwrap();
+    let bits = reference.bits();
+    // The largest error, of v or R, and where.
+    let mut error = (0.0_f64, "", 0.0);
+    // Every 1/64 and off the nodes, on t <= 0 for v and (R(t) = R(-1 - t)) on t >= 0, where
+    // R comes from s = -1 - t down to -reach - 1.
+    for k in 0..=(64.0 * reach) as i64 {
+        let t = Float::from_f64(-(k as f64 + 0.37) / 64.0, bits).max(Float::from_f64(-reach, bits));
+        let ln_v = &w.ln_velocity_at(&t).unwrap() - &reference.ln_velocity_at(&t).unwrap();
+        let t = -&t;
+        let ln_r = &w.ln_compression_at(&t).unwrap() - &reference.ln_compression_at(&t).unwrap();
+        for (e, what) in [(ln_v, "v"), (ln_r, "R")] {
+            if e.abs().to_f64() > error.0 {
+                error = (e.abs().to_f64(), what, t.to_f64());
+            }
+        }
+    }
+    let (error, what, at) = error;
+    let agreement = w.accuracy().edge_agreement.unwrap();
+    println!(
+        "n = {n}: agreement {agreement:.1e}, error against 40 digits {error:.1e} ({what} at |t| = {at})"
+    );
+    assert!(agreement < 1e-30, "{agreement:e}");
+    assert!(
+        agreement > error / 3.0 && agreement < 30.0 * error,
+        "agreement {agreement:e}, error {error:e}"
+    );
+}
+
+#[test]
+#[ignore]
+fn agreement_measures_the_error_at_n_3_2() {
+    agreement_measures_the_error(1.5);
+}
+
+#[test]
+#[ignore]
+fn agreement_measures_the_error_at_n_3() {
+    agreement_measures_the_error(3.0);
+}

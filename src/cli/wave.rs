@@ -44,6 +44,8 @@ pub struct WaveArgs {
     /// Values at these times (units of the delay between balls): A:B:STEP or t1,t2,...;
     /// v, the compression R(t) = int_t^(t+1) v, the force R^n and ln v, accurate relative to
     /// themselves also where v is far below the range of f64 (16 digits unless --digits).
+    /// |t| up to 6, except where the far field would need more than its node budget (from
+    /// about n = 3: at 20 digits n = 4 reaches 4.8, n = 20 1.8), which the error then gives.
     #[arg(long, value_name = "TIMES", allow_hyphen_values = true)]
     pub t: Option<String>,
     /// Go past the cost limit on --digits.

@@ -26,6 +26,17 @@ pub enum WaveError {
     /// The leading edge would need more nodes than allowed.
     #[error("the leading edge down to ln v = {ln_v:.3e} would need more than {limit} nodes")]
     EdgeTooDeep { ln_v: f64, limit: usize },
+    /// The multiprecision far field out to the reach asked would need more nodes than allowed.
+    #[error(
+        "the far field for n = {n:e} at {digits} digits reaches |t| = {max_reach:.2} at most (its {limit}-node budget), not {reach}"
+    )]
+    FarFieldTooDeep {
+        n: f64,
+        digits: usize,
+        reach: f64,
+        max_reach: f64,
+        limit: usize,
+    },
     /// The number of significant digits asked for is outside what is computed.
     #[error("the digits must be from 1 to {max}, got {digits}")]
     DigitsOutOfRange { digits: usize, max: usize },
@@ -80,6 +91,7 @@ impl WaveError {
             | WaveError::OutOfRange { .. }
             | WaveError::GridTooLarge { .. }
             | WaveError::EdgeTooDeep { .. }
+            | WaveError::FarFieldTooDeep { .. }
             | WaveError::DigitsOutOfRange { .. }
             | WaveError::OutsideDomain { .. }
             | WaveError::ScaleOutOfRange { .. } => Kind::BadInput,

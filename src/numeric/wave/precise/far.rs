@@ -15,7 +15,7 @@ use crate::error::Result;
 use crate::numeric::wave::edge::local_stencil;
 use crate::numeric::wave::edge::march::{self, Setup, Stop};
 use crate::numeric::wave::edge::quadrature::Interpolant;
-use crate::numeric::wave::{Depth, EdgeOptions, Wave, WaveError};
+use crate::numeric::wave::{Depth, Edge, EdgeOptions, Wave, WaveError};
 
 /// New nodes lie on multiples of this.
 const QUANTUM: f64 = 1.0 / (1u64 << 40) as f64;
@@ -25,7 +25,7 @@ const START: f64 = 1e-2;
 const OVERLAP_FLOOR: f64 = 1e-6;
 /// The most nodes one march may have (each holds its stencil weights at every Gauss point:
 /// 20 000 nodes took 1 GiB).
-pub(super) const MAX_NODES: usize = 4_000;
+pub(super) const MAX_NODES: usize = 8_000;
 
 /// The marched leading edge, `t` increasing from a stencil beyond `end` to a stencil above
 /// the start.
@@ -111,14 +111,22 @@ pub(super) fn march(wave: &PreciseWave, double: &Wave, reach: f64) -> Result<Far
     // equally far: with its own, shorter, span the check's `ln v` was off by 2e-28 at t = -5
     // (n = 3/2, 32 digits), where the values' was good to 1e-33 and its `R` to 1e-37.
     let span = values.span().max(check.span());
-    // Beyond the grid of a guess the march falls back on extrapolation (where the
-    // double-precision edge fails or ends).
-    let edge = double
-        .leading_edge(&EdgeOptions {
-            depth: Depth::Time(-reach - 1.0 - span - 1.0),
+    // Beyond the grid of a guess the march falls back on extrapolation. Where the
+    // double-precision edge cannot reach as far (its own node budget), it still goes deeper
+    // than the check march could (steps of 1 in `ln v`), which is enough to say where that
+    // ends.
+    let edge_to = |depth| {
+        double.leading_edge(&EdgeOptions {
+            depth,
             ..EdgeOptions::default()
         })
+    };
+    let edge = edge_to(Depth::Time(-reach - 1.0 - span - 1.0))
+        .or_else(|_| edge_to(Depth::LnVelocity(-1.1 * MAX_NODES as f64)))
         .ok();
+    if let Some(edge) = &edge {
+        within_budget(wave, edge, [&values, &check], start, reach, span)?;
+    }
     let prior = edge.as_ref().map(|e| (&e.t[..], &e.ln_v[..]));
     let coarse = run(wave, values, start, stop, span, prior)?;
     let fine = run(wave, check, start, stop, span, prior)?;
@@ -230,6 +238,62 @@ fn run(
         agreement: 0.0,
         overlap: 0.0,
     })
+}
+
+/// Fails, saying how far the far field can reach, if either march would need more than
+/// [`MAX_NODES`] out to `reach` (at n = 3 the check's steps of 1 in `ln v`, which falls
+/// like `3^|t|`, would need 4000 near t = -6.5): a refusal before minutes of marching, and
+/// where the domain ends rather than where the budget ran out.
+fn within_budget(
+    wave: &PreciseWave,
+    edge: &Edge,
+    marches: [&Parameters; 2],
+    start: f64,
+    reach: f64,
+    span: f64,
+) -> Result<()> {
+    // The grid ends `span` beyond the reported end or where `ln v` is `cut` lower, whichever
+    // is first; a tenth spare, as the steps follow the local slope, which the edge's nodes
+    // only sample.
+    let fits = |reach: f64| {
+        let end = -reach - 1.0;
+        marches.iter().all(|p| {
+            let deeper = edge
+                .ln_velocity_at(end)
+                .and_then(|l| edge.time_at_ln_velocity(l - p.cut));
+            let last = deeper.map_or(end - span, |t| t.max(end - span));
+            1.1 * nodes_needed(edge, p, start, last) <= MAX_NODES as f64
+        })
+    };
+    if fits(reach) {
+        return Ok(());
+    }
+    let mut max_reach = reach;
+    while max_reach > 0.0 && !fits(max_reach) {
+        max_reach -= 0.05;
+    }
+    Err(WaveError::FarFieldTooDeep {
+        n: wave.n,
+        digits: wave.digits,
+        reach,
+        max_reach: max_reach.max(0.0),
+        limit: MAX_NODES,
+    }
+    .into())
+}
+
+/// About the nodes a march with `p` puts between `end` and `start`: steps of `max_step`, or
+/// of `step` in `ln v` where that is shorter, and the core's data before the start.
+fn nodes_needed(edge: &Edge, p: &Parameters, start: f64, end: f64) -> f64 {
+    let data = 1.0 / p.max_step + (2 * p.half_stencil + 3) as f64;
+    let march: f64 = edge
+        .t
+        .windows(2)
+        .zip(edge.ln_v.windows(2))
+        .filter(|(t, _)| t[0] >= end && t[1] <= start)
+        .map(|(t, l)| ((t[1] - t[0]) / p.max_step).max((l[1] - l[0]) / p.step))
+        .sum();
+    data + march
 }
 
 /// Where the core's `v` rises through `level` on `t < 0`, by bisection.

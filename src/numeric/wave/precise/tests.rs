@@ -184,3 +184,24 @@ fn agreement_measures_the_error_at_n_3_2() {
 fn agreement_measures_the_error_at_n_3() {
     agreement_measures_the_error(3.0);
 }
+
+/// Where the far field would need more than its node budget, the refusal comes before the
+/// march and says how far it reaches (n = 5 at t = 6 once failed after 14 s with the depth
+/// in ln v where the nodes ran out). (Release build: 1 s.)
+#[test]
+fn the_far_field_beyond_its_budget_says_where_it_ends() {
+    let error = PreciseWave::solve(
+        5.0,
+        &PreciseOptions {
+            digits: 8,
+            reach: MAX_REACH,
+        },
+    )
+    .unwrap_err();
+    match error {
+        crate::error::Error::Wave(WaveError::FarFieldTooDeep { max_reach, .. }) => {
+            assert!(max_reach > 3.5 && max_reach < MAX_REACH, "{max_reach}");
+        }
+        other => panic!("{other}"),
+    }
+}

@@ -107,10 +107,15 @@ pub(super) fn march(wave: &PreciseWave, double: &Wave, reach: f64) -> Result<Far
     let stop = Stop::Time(-reach - 1.0);
     let values = Parameters::new(wave.n, digits, spacing, false);
     let check = Parameters::new(wave.n, digits, spacing, true);
-    // The end of a grid spoils `ln v` within about two delays of it, so both grids go on
-    // equally far: with its own, shorter, span the check's `ln v` was off by 2e-28 at t = -5
-    // (n = 3/2, 32 digits), where the values' was good to 1e-33 and its `R` to 1e-37.
+    // The end of a grid spoils `ln v` within about two delays of it (further as n nears 1,
+    // where the values beyond weigh more), so the check's grid goes a delay further than the
+    // values', lest it be spoilt alike: with its own, shorter, span its `ln v` was off by
+    // 2e-28 at t = -5 (n = 3/2, 32 digits), where the values' was good to 1e-33 and its `R` to
+    // 1e-37. (At n = 1.1, 20 digits, t = 5 and 6 the extra delay raised the agreement from
+    // 1.4e-9 and 7.7e-11 to 4.2e-9 and 2.0e-10; there the two still err alike, against the
+    // core by 1.2e-6 and 3.2e-9.)
     let span = values.span().max(check.span());
+    let check_span = span + 1.0;
     // Beyond the grid of a guess the march falls back on extrapolation. Where the
     // double-precision edge cannot reach as far (its own node budget), it still goes deeper
     // than the check march could (steps of 1 in `ln v`), which is enough to say where that
@@ -121,15 +126,21 @@ pub(super) fn march(wave: &PreciseWave, double: &Wave, reach: f64) -> Result<Far
             ..EdgeOptions::default()
         })
     };
-    let edge = edge_to(Depth::Time(-reach - 1.0 - span - 1.0))
+    let edge = edge_to(Depth::Time(-reach - 1.0 - check_span - 1.0))
         .or_else(|_| edge_to(Depth::LnVelocity(-1.1 * MAX_NODES as f64)))
         .ok();
     if let Some(edge) = &edge {
-        within_budget(wave, edge, [&values, &check], start, reach, span)?;
+        within_budget(
+            wave,
+            edge,
+            [(&values, span), (&check, check_span)],
+            start,
+            reach,
+        )?;
     }
     let prior = edge.as_ref().map(|e| (&e.t[..], &e.ln_v[..]));
     let coarse = run(wave, values, start, stop, span, prior)?;
-    let fine = run(wave, check, start, stop, span, prior)?;
+    let fine = run(wave, check, start, stop, check_span, prior)?;
     // Compared where the values are read: `v` on `[end + 1, start]` and `R` on `[end, start]`
     // (beyond `end + 1` `ln v` only enters `R`, with a weight that falls a delay), `end` the
     // nearer of the two ends, at the values' nodes and halfway between (where their
@@ -240,24 +251,23 @@ fn run(
     })
 }
 
-/// Fails, saying how far the far field can reach, if either march would need more than
-/// [`MAX_NODES`] out to `reach` (at n = 3 the check's steps of 1 in `ln v`, which falls
-/// like `3^|t|`, would need 4000 near t = -6.5): a refusal before minutes of marching, and
-/// where the domain ends rather than where the budget ran out.
+/// Fails, saying how far the far field can reach, if either march (its parameters and span)
+/// would need more than [`MAX_NODES`] out to `reach` (at n = 3 the check's steps of 1 in
+/// `ln v`, which falls like `3^|t|`, needed 4000 near t = -6.5): a refusal before minutes
+/// of marching, and where the domain ends rather than where the budget ran out.
 fn within_budget(
     wave: &PreciseWave,
     edge: &Edge,
-    marches: [&Parameters; 2],
+    marches: [(&Parameters, f64); 2],
     start: f64,
     reach: f64,
-    span: f64,
 ) -> Result<()> {
     // The grid ends `span` beyond the reported end or where `ln v` is `cut` lower, whichever
     // is first; a tenth spare, as the steps follow the local slope, which the edge's nodes
     // only sample.
     let fits = |reach: f64| {
         let end = -reach - 1.0;
-        marches.iter().all(|p| {
+        marches.iter().all(|&(p, span)| {
             let deeper = edge
                 .ln_velocity_at(end)
                 .and_then(|l| edge.time_at_ln_velocity(l - p.cut));

@@ -82,7 +82,9 @@ pub const MAX_N: f64 = 20.0;
 /// The most significant digits computed.
 pub const MAX_DIGITS: usize = 1000;
 /// The largest `|t|` the far field is marched to (its cost grows with the nodes, about 64
-/// per delay: `n = 3/2` to `|t| = 4` takes half a minute at 32 digits).
+/// per delay near the crest and one per unit of `ln v` far out: `n = 3/2` to `|t| = 4`
+/// takes 40 s at 32 digits). From about `n = 3` the node budget ends it sooner
+/// ([`WaveError::FarFieldTooDeep`] says where).
 pub const MAX_REACH: f64 = 6.0;
 /// Values come from the core where `v` (or `R`) is at least this fraction of its peak, from
 /// the far field below.
@@ -118,8 +120,9 @@ pub struct Accuracy {
     pub grid_agreement: f64,
     /// Newton steps on the two grids.
     pub newton_steps: usize,
-    /// The far field, if marched: `max |ln v_1 - ln v_2| / |ln v|` between the march and one
-    /// with half the steps, over the reported nodes.
+    /// The far field, if marched: the largest relative difference of `v` and of `R`
+    /// (`|ln v_1 - ln v_2|`) between the march and one with half the steps, over the nodes
+    /// where each is read (`v` out to the domain, `R` a delay further).
     pub edge_agreement: Option<f64>,
     /// The far field against the core, relative, where `v` is at least `1e-6` of its peak.
     pub overlap: Option<f64>,
@@ -195,7 +198,7 @@ impl PreciseWave {
         let second = solve_core(&double, &n_exact, finer, target)?;
         let mut wave = finish(&n_exact, digits, &first, second)?;
         if options.reach > wave.domain() {
-            let far = far::march(&wave, options.reach)?;
+            let far = far::march(&wave, &double, options.reach)?;
             wave.accuracy.edge_agreement = Some(far.agreement);
             wave.accuracy.overlap = Some(far.overlap);
             wave.far = Some(far);

@@ -37,6 +37,20 @@ pub enum WaveError {
         max_reach: f64,
         limit: usize,
     },
+    /// The far field was marched but does not hold the digits asked for: its two marches or
+    /// its overlap with the core disagree by more than `10^-digits`.
+    #[error(
+        "the far field for n = {n} at {digits} digits is not accurate enough: its two marches \
+         agree to {agreement:.1e} and the core to {overlap:.1e}; ask for fewer digits or \
+         |t| <= {core:.2} (the core's reach)"
+    )]
+    FarFieldInaccurate {
+        n: f64,
+        digits: usize,
+        agreement: f64,
+        overlap: f64,
+        core: f64,
+    },
     /// The number of significant digits asked for is outside what is computed.
     #[error("the digits must be from 1 to {max}, got {digits}")]
     DigitsOutOfRange { digits: usize, max: usize },
@@ -98,6 +112,7 @@ impl WaveError {
             WaveError::NotConverged { .. }
             | WaveError::NotResolved { .. }
             | WaveError::BadValue { .. }
+            | WaveError::FarFieldInaccurate { .. }
             | WaveError::SingularJacobian { .. } => Kind::Failed,
         }
     }

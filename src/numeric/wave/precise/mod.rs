@@ -22,7 +22,8 @@
 //!   [`Accuracy::edge_agreement`]; the march against the core where both hold,
 //!   [`Accuracy::overlap`].
 //! * **Values** at any `t`: `v(t)` from the core where `v` is at least
-//!   [`JOIN`] of its peak, from the far field beyond (by symmetry, `v(t) = v(-|t|)` and
+//!   [`JOIN`] of its peak, or further out as long as the core's error leaves `digits + 2`
+//!   digits relative, from the far field beyond (by symmetry, `v(t) = v(-|t|)` and
 //!   `R(t) = R(-1 - t)`, so only the leading edge is marched); likewise `R`, `R^n` and `ln v`.
 //!
 //! ```
@@ -86,8 +87,8 @@ pub const MAX_DIGITS: usize = 1000;
 /// takes 40 s at 32 digits). From about `n = 3` the node budget ends it sooner
 /// ([`WaveError::FarFieldTooDeep`] says where).
 pub const MAX_REACH: f64 = 6.0;
-/// Values come from the core where `v` (or `R`) is at least this fraction of its peak, from
-/// the far field below.
+/// Values come from the core where `v` (or `R`) is at least this fraction of its peak (or
+/// a smaller one where the core's accuracy allows), from the far field below.
 pub const JOIN: f64 = 1e-3;
 
 /// Digits of discretisation accuracy beyond those asked, and of working precision beyond
@@ -147,7 +148,7 @@ pub struct PreciseWave {
     potential_energy: Float,
     accuracy: Accuracy,
     grids: [Grid; 2],
-    /// Where `v` and `R` fall to [`JOIN`] of their peaks (`< 0`).
+    /// Where `v` and `R` fall to the join level of their peaks (`< 0`; see `join_level`).
     join_velocity: f64,
     join_compression: f64,
     far: Option<FarField>,
@@ -199,6 +200,19 @@ impl PreciseWave {
         let mut wave = finish(&n_exact, digits, &first, second)?;
         if options.reach > wave.domain() {
             let far = far::march(&wave, &double, options.reach)?;
+            // The march carries 6 digits more than asked; one that falls short of the digits
+            // themselves has gone wrong, and its values are refused rather than printed.
+            let short = 10f64.powi(-(digits as i32));
+            if !(far.agreement <= short && far.overlap <= short) {
+                return Err(WaveError::FarFieldInaccurate {
+                    n,
+                    digits,
+                    agreement: far.agreement,
+                    overlap: far.overlap,
+                    core: wave.domain(),
+                }
+                .into());
+            }
             wave.accuracy.edge_agreement = Some(far.agreement);
             wave.accuracy.overlap = Some(far.overlap);
             wave.far = Some(far);
@@ -561,13 +575,14 @@ fn finish(n_exact: &Float, digits: usize, first: &Core, second: Core) -> Result<
         })
         .fold(0.0, f64::max)
         / peak;
+    let join = join_level(grid_agreement, digits);
     let join_velocity = crossing(
         &|t| {
             cosine
                 .evaluate(&velocity, &Float::from_f64(t, bits))
                 .to_f64()
         },
-        JOIN * peak,
+        join * peak,
         -second.grid.length / 2.0,
     )?;
     let join_compression = crossing(
@@ -576,7 +591,7 @@ fn finish(n_exact: &Float, digits: usize, first: &Core, second: Core) -> Result<
                 .evaluate(&compression, &Float::from_f64(t + 0.5, bits))
                 .to_f64()
         },
-        JOIN * second.r[0].to_f64(),
+        join * second.r[0].to_f64(),
         -second.grid.length / 2.0 + 0.5,
     )?;
     Ok(PreciseWave {
@@ -605,6 +620,16 @@ fn finish(n_exact: &Float, digits: usize, first: &Core, second: Core) -> Result<
         join_compression,
         far: None,
     })
+}
+
+/// The fraction of the peak down to which the core gives the values: [`JOIN`], or deeper,
+/// as long as the core's error (absolute, `grid_agreement` of the peak) leaves `digits + 2`
+/// digits relative. Near `n = 1` the wave is wide and the march from 1% of the peak is
+/// at its weakest (at `n = 1.1`, 20 digits, it agreed with the core to 1e-6 at `t = 5`,
+/// where `v` is 8e-4 of the peak and the core is good to 30 digits).
+fn join_level(grid_agreement: f64, digits: usize) -> f64 {
+    let deepest = grid_agreement.max(f64::MIN_POSITIVE) * 10f64.powi(digits as i32 + 2);
+    JOIN.min(deepest)
 }
 
 /// The `t` in `[from, 0]` where the increasing `f` rises through `level`, by bisection to

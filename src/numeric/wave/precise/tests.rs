@@ -79,6 +79,23 @@ fn the_far_field_at_few_digits_continues_the_core() {
     assert!((ln_v - expected).abs() < 1e-7, "{ln_v} vs {expected}");
 }
 
+/// Near `n = 1` the core holds far out: at `n = 1.1`, 20 digits, `v(5)` is 8e-4 of the peak
+/// and the core is good there to 30 digits, while the far field marched from 1% of the peak
+/// agreed with it only to 1e-6 (and printed `v(5)` wrong in its 10th digit). The values come
+/// from the core wherever its accuracy allows, and agree with a 24-digit wave's.
+#[test]
+fn near_one_the_core_serves_as_far_as_it_is_accurate() {
+    let solve = |digits| PreciseWave::solve(1.1, &PreciseOptions { digits, reach: 5.0 }).unwrap();
+    let (w, finer) = (solve(20), solve(24));
+    assert!(w.accuracy().edge_agreement.is_none(), "marched");
+    let (v, exact) = (w.velocity(5.0).unwrap(), finer.velocity(5.0).unwrap());
+    let relative = ((&v - &exact) / &exact).abs().to_f64();
+    assert!(relative < 1e-20, "{relative:e}");
+    let (r, exact) = (w.compression(5.0).unwrap(), finer.compression(5.0).unwrap());
+    let relative = ((&r - &exact) / &exact).abs().to_f64();
+    assert!(relative < 1e-20, "{relative:e}");
+}
+
 /// Out to `MAX_REACH`: the far field once failed to converge (n = 3/2, 20 digits, t = 5 and
 /// 6) or converged to nonsense (16 digits, t = 6) from a first sweep that extrapolated a
 /// delay ahead; here against the double-precision edge, good to about `1e-12` in `ln v`

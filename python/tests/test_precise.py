@@ -107,6 +107,6 @@ def test_times_are_bounded(w):
     with pytest.raises(ValueError, match="power of ten"):
         w.at("1e-99999")
     with pytest.raises(ValueError, match="outside|domain"):
-        w.at(5.0)
+        w.at(w.domain + 1.0)
     with pytest.raises(ValueError, match="finite"):
         w.at(float("nan"))

@@ -38,7 +38,7 @@ pub enum WaveError {
         limit: usize,
     },
     /// The far field was marched but does not hold the digits asked for: its two marches or
-    /// its overlap with the core disagree by more than `10^-digits`.
+    /// its overlap with the core disagree by more than `10^(1 - digits)`.
     #[error(
         "the far field for n = {n} at {digits} digits is not accurate enough: its two marches \
          agree to {agreement:.1e} and the core to {overlap:.1e}; ask for fewer digits or \

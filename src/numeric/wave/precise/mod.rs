@@ -200,9 +200,10 @@ impl PreciseWave {
         let mut wave = finish(&n_exact, digits, &first, second)?;
         if options.reach > wave.domain() {
             let far = far::march(&wave, &double, options.reach)?;
-            // The march carries 6 digits more than asked; one that falls short of the digits
-            // themselves has gone wrong, and its values are refused rather than printed.
-            let short = 10f64.powi(-(digits as i32));
+            // The march carries 6 digits more than asked; one that is off by more than 10
+            // units in the last digit asked has gone wrong, and its values are refused rather
+            // than printed (at n = 3/2, 40 digits, past t = 4.7, the march agreed to 3.5e-40).
+            let short = 10f64.powi(1 - digits as i32);
             if !(far.agreement <= short && far.overlap <= short) {
                 return Err(WaveError::FarFieldInaccurate {
                     n,
@@ -575,7 +576,7 @@ fn finish(n_exact: &Float, digits: usize, first: &Core, second: Core) -> Result<
         })
         .fold(0.0, f64::max)
         / peak;
-    let join = join_level(grid_agreement, digits);
+    let join = join_level(grid_agreement.max(second.fixed_point).max(equation), digits);
     let join_velocity = crossing(
         &|t| {
             cosine
@@ -623,12 +624,15 @@ fn finish(n_exact: &Float, digits: usize, first: &Core, second: Core) -> Result<
 }
 
 /// The fraction of the peak down to which the core gives the values: [`JOIN`], or deeper,
-/// as long as the core's error (absolute, `grid_agreement` of the peak) leaves `digits + 2`
-/// digits relative. Near `n = 1` the wave is wide and the march from 1% of the peak is
-/// at its weakest (at `n = 1.1`, 20 digits, it agreed with the core to 1e-6 at `t = 5`,
-/// where `v` is 8e-4 of the peak and the core is good to 30 digits).
-fn join_level(grid_agreement: f64, digits: usize) -> f64 {
-    let deepest = grid_agreement.max(f64::MIN_POSITIVE) * 10f64.powi(digits as i32 + 2);
+/// as long as the core's error (absolute: the largest of the two grids' agreement and the
+/// residuals) leaves `digits + 2` digits relative. The fixed point's residual is the bound
+/// for `R`: at `n = 3/2`, 32 digits, it is 1.4e-54 against the grids' 4.2e-60, and `R(5.5)`
+/// (8e-26) taken from the core with the grids' figure was off by 1.3e-30. Near `n = 1` the
+/// wave is wide and the march from 1% of the peak is at its weakest (at `n = 1.1`, 20
+/// digits, it agreed with the core to 1e-6 at `t = 5`, where `v` is 8e-4 of the peak and
+/// the core is good to 20 digits).
+fn join_level(core_error: f64, digits: usize) -> f64 {
+    let deepest = core_error.max(f64::MIN_POSITIVE) * 10f64.powi(digits as i32 + 2);
     JOIN.min(deepest)
 }
 

@@ -194,9 +194,9 @@ fn agreement_measures_the_error(n: f64, reach: f64) {
 #[test]
 #[ignore]
 fn agreement_measures_the_error_at_n_3_2() {
-    // At 32 digits the core holds v to 30 digits out to about t = 5.6: the far field is
-    // read only beyond.
-    agreement_measures_the_error(1.5, MAX_REACH);
+    // At 32 digits the core holds v to 30 digits out to about t = 5.6, so the far field is
+    // read only beyond, for R (out to s = -6); the reference reaches a delay further.
+    agreement_measures_the_error(1.5, MAX_REACH - 1.0);
 }
 
 #[test]

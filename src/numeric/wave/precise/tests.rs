@@ -185,8 +185,10 @@ fn agreement_measures_the_error(n: f64, reach: f64) {
         "n = {n}: agreement {agreement:.1e}, error against 40 digits {error:.1e} ({what} at |t| = {at})"
     );
     assert!(agreement < 1e-30, "{agreement:e}");
+    // The error is the far field's, which the agreement must not miss, or the core's where
+    // it joins, which is held to digits + 2 digits (1e-34).
     assert!(
-        agreement > error / 3.0 && agreement < 30.0 * error,
+        error < (3.0 * agreement).max(1e-34) && agreement < 30.0 * error,
         "agreement {agreement:e}, error {error:e}"
     );
 }
@@ -194,9 +196,9 @@ fn agreement_measures_the_error(n: f64, reach: f64) {
 #[test]
 #[ignore]
 fn agreement_measures_the_error_at_n_3_2() {
-    // At 32 digits the core holds v to 30 digits out to about t = 5.6, so the far field is
-    // read only beyond, for R (out to s = -6); the reference reaches a delay further.
-    agreement_measures_the_error(1.5, MAX_REACH - 1.0);
+    // At 32 digits the core holds the values to 34 digits out to about t = 5, so the far
+    // field is read only beyond (the reference cannot reach a delay further there).
+    agreement_measures_the_error(1.5, MAX_REACH);
 }
 
 #[test]

@@ -151,14 +151,14 @@ fn the_far_field_at_16_and_20_digits() {
 /// check's narrower stencils and shorter grid once put it at 5e-28 while the values were good
 /// to 5e-37). `cargo test --release -- --ignored agreement_measures` (release build: n = 3/2
 /// about 2 minutes; n = 3 is `agreement_measures_the_error_at_n_3`).
-fn agreement_measures_the_error(n: f64, reach: f64) {
+fn agreement_measures_the_error(n: f64, reach: f64, reference_digits: usize) {
     let w = PreciseWave::solve(n, &PreciseOptions { digits: 32, reach }).unwrap();
     // Marched a delay further where it may, so that the end of its grid is far from where
     // it is read.
     let reference = PreciseWave::solve(
         n,
         &PreciseOptions {
-            digits: 40,
+            digits: reference_digits,
             reach: (reach + 1.0).min(MAX_REACH),
         },
     )
@@ -182,7 +182,7 @@ fn agreement_measures_the_error(n: f64, reach: f64) {
     let (error, what, at) = error;
     let agreement = w.accuracy().edge_agreement.expect("a far field");
     println!(
-        "n = {n}: agreement {agreement:.1e}, error against 40 digits {error:.1e} ({what} at |t| = {at})"
+        "n = {n}: agreement {agreement:.1e}, error against {reference_digits} digits {error:.1e} ({what} at |t| = {at})"
     );
     assert!(agreement < 1e-30, "{agreement:e}");
     // The error is the far field's, which the agreement must not miss, or the core's where
@@ -198,13 +198,15 @@ fn agreement_measures_the_error(n: f64, reach: f64) {
 fn agreement_measures_the_error_at_n_3_2() {
     // At 32 digits the core holds the values to 34 digits out to about t = 5, so the far
     // field is read only beyond (the reference cannot reach a delay further there).
-    agreement_measures_the_error(1.5, MAX_REACH);
+    agreement_measures_the_error(1.5, MAX_REACH, 40);
 }
 
 #[test]
 #[ignore]
 fn agreement_measures_the_error_at_n_3() {
-    agreement_measures_the_error(3.0, 4.0);
+    // A 40-digit reference is refused: at n = 3 the 40-digit far field's marches agree to
+    // 7.3e-38 out to t = 4 (2.2e-37 to t = 5), short of its last digits.
+    agreement_measures_the_error(3.0, 3.0, 36);
 }
 
 /// Where the far field would need more than its node budget, the refusal comes before the

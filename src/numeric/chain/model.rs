@@ -377,9 +377,7 @@ impl System for Active {
 
     fn event_value<V: StateView + ?Sized>(&self, k: usize, _t: f64, y: &V) -> f64 {
         match self.watches[k] {
-            Watch::Contact(c) => {
-                y.component(self.run_of(c.saturating_sub(1)).x(c)) - self.closing_at[c]
-            }
+            Watch::Contact(c) => y.component(self.slots[k]) - self.closing_at[c],
             Watch::Peak(j) => self.acceleration(j, y),
         }
     }

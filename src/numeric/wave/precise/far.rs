@@ -111,9 +111,7 @@ pub(super) fn march(wave: &PreciseWave, double: &Wave, reach: f64) -> Result<Far
     // where the values beyond weigh more), so the check's grid goes a delay further than the
     // values', lest it be spoilt alike: with its own, shorter, span its `ln v` was off by
     // 2e-28 at t = -5 (n = 3/2, 32 digits), where the values' was good to 1e-33 and its `R` to
-    // 1e-37. (At n = 1.1, 20 digits, t = 5 and 6 the extra delay raised the agreement from
-    // 1.4e-9 and 7.7e-11 to 4.2e-9 and 2.0e-10; there the two still err alike, against the
-    // core by 1.2e-6 and 3.2e-9.)
+    // 1e-37.
     let span = values.span().max(check.span());
     let check_span = span + 1.0;
     // Beyond the grid of a guess the march falls back on extrapolation. Where the

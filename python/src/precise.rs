@@ -8,9 +8,7 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyFloat, PyInt, PyList, PyString, PyType};
 use solitary::bignum::float::Float;
 use solitary::bignum::{Int, Rat};
-use solitary::numeric::wave::precise::{
-    MAX_DIGITS, MAX_REACH, PreciseOptions, PreciseWave as Exact,
-};
+use solitary::numeric::wave::precise::{MAX_DIGITS, PreciseOptions, PreciseWave as Exact};
 
 use crate::args;
 use crate::errors::{self, input_error};
@@ -377,10 +375,10 @@ impl PreciseSample {
 
 /// The multiprecision wave for the exact exponent `n`, solved with the interpreter released.
 pub fn solve(py: Python<'_>, n: &Rat, digits: usize, reach: f64) -> PyResult<PreciseWave> {
-    if !(reach.is_finite() && (0.0..=MAX_REACH).contains(&reach)) {
+    if !(reach.is_finite() && reach >= 0.0) {
         return Err(input_error(
             py,
-            format!("reach must be from 0 to {MAX_REACH}, got {reach}"),
+            format!("reach must be a finite number from 0 up, got {reach}"),
         ));
     }
     let options = PreciseOptions { digits, reach };

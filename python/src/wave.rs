@@ -235,10 +235,12 @@ impl Sample {
 ///     --digits``): from 1 to 50, up to 1000 with ``force=True`` (the cost grows like the
 ///     cube of the digits: about a second at 32, some hours at 500).
 /// reach : float
-///     With ``digits``: the largest ``|t|`` (at most 6) at which ``at`` will be asked for
-///     values. Default 0, the core alone (``|t|`` up to where ``v`` is 1e-3 of its peak);
-///     beyond it the far field is marched, which takes about half a minute at 32 digits for
-///     ``|t| = 4``.
+///     With ``digits``: the largest ``|t|`` at which ``at`` will be asked for values.
+///     Default 0, the core alone (``|t|`` up to where its own error leaves the digits asked:
+///     ``PreciseWave.domain`` says where); beyond it the far field is marched, to
+///     ``|t| = 6`` at most, which takes about half a minute at 32 digits for ``|t| = 6``
+///     at n = 3/2. Near n = 1 the core serves further (n = 1.02, 20 digits: to about 25);
+///     a reach beyond both is refused.
 /// force : bool
 ///     Allow ``digits`` above 50.
 ///

@@ -35,6 +35,7 @@ def test_the_summary_matches_the_command_line(w, cli):
         assert Decimal(float(value)) != value, key  # more than a float holds
     assert w.accuracy == cli["accuracy"]
     assert w.grids == cli["grids"]
+    assert w.domain == cli["domain"]
     assert w.residual == max(cli["accuracy"]["fixed_point"], cli["accuracy"]["equation"])
 
 
@@ -89,7 +90,7 @@ def test_the_exponent_is_taken_exactly():
     (lambda: solitary.wave(1.5, digits=0), "digits must be from 1 to 1000"),
     (lambda: solitary.wave(1.5, digits=1001, force=True), "digits must be from 1 to 1000"),
     (lambda: solitary.wave(1.5, digits=-3), "non-negative"),
-    (lambda: solitary.wave(1.5, digits=10, reach=7.0), "reach must be from 0 to 6"),
+    (lambda: solitary.wave(1.5, digits=10, reach=-1.0), "reach must be a finite number from 0 up"),
     (lambda: solitary.wave(1.5, digits=10, delay=2.0), "no delay or peak"),
     (lambda: solitary.wave(1.005, digits=10), "1.01"),
     (lambda: solitary.wave("1e999999999", digits=10), "power of ten"),
@@ -99,6 +100,15 @@ def test_the_exponent_is_taken_exactly():
 def test_limits_refuse_before_work(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_near_one_the_core_serves_beyond_six():
+    w = solitary.wave(1.1, digits=12, reach=8.0)
+    assert w.domain >= 8.0
+    v8 = w.at(8.0).v
+    assert 0 < v8 < Decimal("1e-4")
+    with pytest.raises(ValueError, match="beyond the wave's domain"):
+        solitary.wave(1.1, digits=12, reach=50.0)
 
 
 def test_times_are_bounded(w):

@@ -45,7 +45,9 @@ pub struct WaveArgs {
     /// v, the compression R(t) = int_t^(t+1) v, the force R^n and ln v, accurate relative to
     /// themselves also where v is far below the range of f64 (16 digits unless --digits).
     /// |t| up to 6, except where the far field would need more than its node budget (from
-    /// about n = 3: at 20 digits n = 4 reaches 4.8, n = 20 1.8), which the error then gives.
+    /// about n = 3: at 20 digits n = 4 reaches 4.8, n = 20 1.8), which the error then gives;
+    /// further where the core serves (near n = 1 the wave is wide: n = 1.02 at 20 digits
+    /// to about 25).
     #[arg(long, value_name = "TIMES", allow_hyphen_values = true)]
     pub t: Option<String>,
     /// Go past the cost limit on --digits.
@@ -213,12 +215,6 @@ fn run_precise(a: &WaveArgs) -> Result<Outcome> {
         None => Vec::new(),
     };
     let reach = times.iter().map(|(t, _)| t.abs()).fold(0.0, f64::max);
-    if reach > precise::MAX_REACH {
-        return Err(Error::Usage(format!(
-            "t = {reach:e} is outside the domain the far field is marched to, |t| <= {}",
-            precise::MAX_REACH
-        )));
-    }
     let w = PreciseWave::solve_rational(&a.n.exact, &PreciseOptions { digits, reach })?;
     let summary = PreciseSummary::of(&w, &times)?;
     let text = match a.format {

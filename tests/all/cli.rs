@@ -317,6 +317,18 @@ fn numeric_commands_give_the_documented_json_fields() {
         w["profile"]["v"].as_array().unwrap().len()
     );
 
+    // The multiprecision wave says where its values reach; near n = 1 the core serves past
+    // the far field's |t| = 6.
+    let o = solitary(&[
+        "wave", "--n", "1.1", "--digits", "16", "--t", "9", "--format", "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let w: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(w["domain"].as_f64().unwrap() >= 9.0, "{}", w["domain"]);
+    assert!(w["accuracy"]["edge_agreement"].is_null());
+    let v9: f64 = w["at"]["v"][0].as_str().unwrap().parse().unwrap();
+    assert!(v9 > 0.0 && v9 < 1e-5, "{v9}");
+
     let o = solitary(&[
         "simulate", "--balls", "30", "--n", "1.5", "--format", "json",
     ]);

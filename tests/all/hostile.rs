@@ -182,6 +182,16 @@ fn the_numeric_side_refuses_bad_input_quickly() {
             &["digits"],
         ),
         case(
+            &["wave", "--n", "1.5", "--digits", "8", "--t", "7"],
+            2,
+            &["beyond the wave's domain", "|t| <= 6"],
+        ),
+        case(
+            &["wave", "--n", "1.1", "--digits", "8", "--t", "0,1e300"],
+            2,
+            &["beyond the wave's domain", "core serves"],
+        ),
+        case(
             &["eval", "--n", "1.5", "--order", "200", "--t", "0"],
             2,
             &["--force"],

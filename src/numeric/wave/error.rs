@@ -51,6 +51,17 @@ pub enum WaveError {
         overlap: f64,
         core: f64,
     },
+    /// A time beyond both the core's domain and the largest far field marched.
+    #[error(
+        "|t| = {reach:e} is beyond the wave's domain: at {digits} digits the core serves |t| <= {core:.2} for n = {n}, and the far field is marched to |t| <= {max_reach} at most"
+    )]
+    BeyondReach {
+        n: f64,
+        digits: usize,
+        reach: f64,
+        core: f64,
+        max_reach: f64,
+    },
     /// The number of significant digits asked for is outside what is computed.
     #[error("the digits must be from 1 to {max}, got {digits}")]
     DigitsOutOfRange { digits: usize, max: usize },
@@ -106,6 +117,7 @@ impl WaveError {
             | WaveError::GridTooLarge { .. }
             | WaveError::EdgeTooDeep { .. }
             | WaveError::FarFieldTooDeep { .. }
+            | WaveError::BeyondReach { .. }
             | WaveError::DigitsOutOfRange { .. }
             | WaveError::OutsideDomain { .. }
             | WaveError::ScaleOutOfRange { .. } => Kind::BadInput,

@@ -82,7 +82,8 @@ pub const MIN_N: f64 = 1.01;
 pub const MAX_N: f64 = 20.0;
 /// The most significant digits computed.
 pub const MAX_DIGITS: usize = 1000;
-/// The largest `|t|` the far field is marched to (its cost grows with the nodes, about 64
+/// The largest `|t|` the far field is marched to; the core may serve further out (near
+/// `n = 1` the wave is wide: at `n = 1.02` and 20 digits, to about `|t| = 25`). Its cost grows with the nodes, about 64
 /// per delay near the crest and one per unit of `ln v` far out: `n = 3/2` to `|t| = 4`
 /// takes 40 s at 32 digits). From about `n = 3` the node budget ends it sooner
 /// ([`WaveError::FarFieldTooDeep`] says where).
@@ -198,6 +199,16 @@ impl PreciseWave {
         )?;
         let second = solve_core(&double, &n_exact, finer, target)?;
         let mut wave = finish(&n_exact, digits, &first, second)?;
+        if options.reach > MAX_REACH && options.reach > wave.domain() {
+            return Err(WaveError::BeyondReach {
+                n,
+                digits,
+                reach: options.reach,
+                core: wave.domain(),
+                max_reach: MAX_REACH,
+            }
+            .into());
+        }
         if options.reach > wave.domain() {
             let far = far::march(&wave, &double, options.reach)?;
             // The march carries 6 digits more than asked; one that is off by more than 10
@@ -386,11 +397,11 @@ fn validate(n: f64, options: &PreciseOptions) -> Result<()> {
         }
         .into());
     }
-    if !(options.reach.is_finite() && (0.0..=MAX_REACH).contains(&options.reach)) {
+    if !(options.reach.is_finite() && options.reach >= 0.0) {
         return Err(WaveError::OutOfRange {
             name: "reach",
             value: options.reach,
-            range: "from 0 to MAX_REACH = 6",
+            range: "a finite number from 0 up",
         }
         .into());
     }

@@ -24,6 +24,8 @@ pub struct PreciseSummary {
     pub potential_energy: String,
     pub accuracy: Accuracy,
     pub grids: [Grid; 2],
+    /// Values are given for `|t|` up to this ([`PreciseWave::domain`]).
+    pub domain: f64,
     pub at: Values,
 }
 
@@ -63,6 +65,7 @@ impl PreciseSummary {
             potential_energy: d(w.potential_energy()),
             accuracy: w.accuracy(),
             grids: w.grids(),
+            domain: w.domain(),
             at,
         })
     }
@@ -101,6 +104,16 @@ impl fmt::Display for PreciseSummary {
                 "far field              two marches agree to {edge:.1e} in v and R (relative), the core to {overlap:.1e}"
             )?;
         }
+        let source = if acc.edge_agreement.is_some() {
+            "the core, then the far field"
+        } else {
+            "the core"
+        };
+        writeln!(
+            f,
+            "values for             |t| <= {:.2} (from {source})",
+            self.domain
+        )?;
         let at = &self.at;
         if !at.t.is_empty() {
             writeln!(f, "t,v,R,force,ln_v")?;

@@ -96,6 +96,30 @@ fn near_one_the_core_serves_as_far_as_it_is_accurate() {
     assert!(relative < 1e-20, "{relative:e}");
 }
 
+/// Near `n = 1` the wave is wide and the core serves beyond `MAX_REACH` (at 16 digits,
+/// `n = 1.1`, to about `|t| = 9.5`), where the far field is not marched; further out the
+/// time is refused, saying how far each reaches. The reference is a 20-digit core read
+/// past its own domain: its error there is absolute, `1e-34` of the peak.
+#[test]
+fn near_one_the_core_serves_beyond_max_reach() {
+    let solve = |digits, reach| PreciseWave::solve(1.1, &PreciseOptions { digits, reach });
+    let (w, finer) = (solve(16, 9.0).unwrap(), solve(20, 0.0).unwrap());
+    assert!(w.domain() >= 9.0 && w.accuracy().edge_agreement.is_none());
+    assert!(finer.accuracy().grid_agreement < 1e-30);
+    for t in [7.0, 9.0] {
+        let (v, exact) = (w.velocity(t).unwrap(), finer.core_velocity(t).unwrap());
+        let relative = ((&v - &exact) / &exact).abs().to_f64();
+        assert!(relative < 1e-16, "t = {t}: {relative:e}");
+    }
+    assert!(w.velocity(9.0).unwrap().to_f64() < 1e-5, "not far out");
+    match solve(16, 50.0) {
+        Err(crate::error::Error::Wave(WaveError::BeyondReach {
+            core, max_reach, ..
+        })) => assert!(core == w.domain() && max_reach == MAX_REACH),
+        other => panic!("{other:?}"),
+    }
+}
+
 /// Out to `MAX_REACH`: the far field once failed to converge (n = 3/2, 20 digits, t = 5 and
 /// 6) or converged to nonsense (16 digits, t = 6) from a first sweep that extrapolated a
 /// delay ahead; here against the double-precision edge, good to about `1e-12` in `ln v`

@@ -48,7 +48,7 @@ fn message(err: &Error) -> String {
         Error::Chain(ChainError::TooManyBalls { balls, limit }) => format!(
             "at most {limit} balls are simulated without force=True (got {balls}; time and memory grow in proportion)"
         ),
-        _ => err.to_string(),
+        _ => err.to_string().replace("--force", "force=True"),
     }
 }
 

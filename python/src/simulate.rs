@@ -149,9 +149,10 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 /// velocities : sequence of float, optional
 ///     Every ball's initial velocity instead (sets the number of balls).
 /// until : float, optional
-///     Stop at this time (needed between two walls).
+///     Stop at this time (needed between two walls): at most 1e7 units of the motion's own
+///     time x/v (1.09 for the paper's striker), 1e10 with ``force``.
 /// force : bool
-///     Go past the limit of 100000 balls.
+///     Go past the limits of 100000 balls and of 1e7 time units.
 /// snapshot : float, optional
 ///     Also record every ball's velocity at this time (integrated to it, not interpolated).
 /// profile_ball : int, optional

@@ -52,6 +52,8 @@ def test_the_hierarchy():
         (lambda: solitary.simulate(10, init="drop"), "unknown init 'drop' (expected striker or wave)"),
         (lambda: solitary.simulate(10, striker_mass=2.0, profile_ball=5), "profile_ball needs the paper's chain"),
         (lambda: solitary.simulate(200_000), "100000"),
+        (lambda: solitary.simulate(10, wall="both", until=1e8), "at most 1e7 are simulated without force=True"),
+        (lambda: solitary.simulate(10, wall="both", until=1e300, force=True), "at most 1e10 are simulated, even with force=True"),
     ],
 )
 def test_bad_input_raises_value_error(call, message):

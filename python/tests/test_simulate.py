@@ -80,6 +80,13 @@ def test_a_heavier_striker():
     assert run["setup"]["start"] == {"kind": "strikers", "strikers": [{"ball": 1, "velocity": 1.0}]}
 
 
+def test_a_long_run_between_walls_reaches_its_end_time():
+    run = solitary.simulate(10, wall="both", until=3000.0)
+    assert run["final_time"] == 3000.0
+    assert run["stats"]["steps"] + run["stats"]["rejected"] > 200_000
+    assert abs(run["energy_error"]) < 1e-9
+
+
 def test_a_wall_reflects_the_wave():
     run = solitary.simulate(masses=[1.0, 2.0] * 10, wall="right", until=60.0)
     assert run["setup"]["right"] == {"kind": "wall", "stiffness": 1.0, "exponent": 1.5}

@@ -63,14 +63,16 @@ pub struct SimulateArgs {
     /// above are then not allowed.
     #[arg(long, value_name = "FILE")]
     pub chain: Option<PathBuf>,
-    /// Stop at this time (needed between two walls), in the paper's scaled time.
+    /// Stop at this time (needed between two walls), in the paper's scaled time: at most 1e7
+    /// units of the motion's own time x/v (1.09 for the paper's striker; between walls the
+    /// balls keep colliding, at 100 to 200 steps a unit) without --force, 1e10 with it.
     #[arg(long, value_name = "T")]
     pub until: Option<f64>,
     /// Integration tolerance (relative and absolute), at least 1e-15; default 1e-14 up to
     /// 1000 balls, then 1e-14 * 1000/N down to 1e-15, so that energy is conserved to ~2e-13.
     #[arg(long)]
     pub tol: Option<f64>,
-    /// Go past the limit of 100000 balls.
+    /// Go past the limits of 100000 balls and of 1e7 time units.
     #[arg(long)]
     pub force: bool,
     /// Also record every ball's velocity at this time (integrated to it, not interpolated).

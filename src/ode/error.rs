@@ -27,7 +27,7 @@ pub enum OdeError {
         "the integrator could not meet the tolerance at t = {t:e}: the step fell below 1e-14 t"
     )]
     StepSizeTooSmall { t: f64 },
-    #[error("the integrator could not meet the tolerance at t = {t:e} within {max_steps} steps")]
+    #[error("the integration used up its budget of {max_steps} steps at t = {t:e}")]
     TooManySteps { t: f64, max_steps: usize },
     #[error("there is no step to take back")]
     NothingToRetreat,

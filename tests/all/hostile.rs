@@ -255,6 +255,16 @@ fn the_numeric_side_refuses_bad_input_quickly() {
         case(&["simulate", "--balls", "1000000"], 2, &["--force"]),
         case(&["simulate", "--balls", "1"], 2, &["balls"]),
         case(
+            &["simulate", "--wall", "both", "--until", "1e8"],
+            2,
+            &["1e7", "--force"],
+        ),
+        case(
+            &["simulate", "--wall", "both", "--until", "1e300", "--force"],
+            2,
+            &["1e10", "even with --force"],
+        ),
+        case(
             &["simulate", "--balls", "1000000000000", "--force"],
             2,
             &["even with --force"],

@@ -33,6 +33,24 @@ pub enum ChainError {
     PrecompressionNeedsWalls,
     #[error("the end time must be positive and finite (got {t:e})")]
     EndTime { t: f64 },
+    #[error(
+        "an end time of {t:e} is {units:.1e} units of the motion's own time x/v = {unit:.3} (about 100 to 200 steps each between walls); at most {limit:e} are simulated without --force"
+    )]
+    LongRun {
+        t: f64,
+        units: f64,
+        unit: f64,
+        limit: f64,
+    },
+    #[error(
+        "an end time of {t:e} is {units:.1e} units of the motion's own time x/v = {unit:.3}; at most {limit:e} are simulated, even with --force"
+    )]
+    FarTooLongRun {
+        t: f64,
+        units: f64,
+        unit: f64,
+        limit: f64,
+    },
     #[error("a chain between two walls never comes to rest: give an end time")]
     ConfinedWithoutEnd,
     #[error("nothing moves at the start: give a striker or non-zero velocities")]

@@ -124,6 +124,14 @@ pub const MAX_BALLS: usize = 100_000;
 /// The longest chain simulated even with `force`: the state takes about 300 bytes a ball, so
 /// this bounds the memory near 3 GB before anything is allocated.
 pub const HARD_MAX_BALLS: usize = 10_000_000;
+/// The longest run to an end time without `force`, in units of the motion's own time
+/// `x/v` (the compression that stores the largest initial kinetic energy in one contact,
+/// over that velocity: 1.09 for the paper's chain). Between walls the balls never stop
+/// colliding, and the integrator takes 110 to 180 steps a unit for 20 to 60 balls
+/// (measured), so this is about a billion steps: some minutes for a short chain.
+pub const MAX_DURATION: f64 = 1e7;
+/// The longest run even with `force`.
+pub const HARD_MAX_DURATION: f64 = 1e10;
 /// The most samples (times times balls) recorded in a series.
 pub const MAX_SAMPLES: usize = 50_000_000;
 
@@ -204,12 +212,7 @@ impl ChainConfig {
 const MIN_VELOCITY_SCALE: f64 = 1e-30;
 
 fn check_scales(setup: &Setup) -> Result<()> {
-    let v_max = match &setup.start {
-        Start::Strikers(s) => s.iter().fold(0.0f64, |m, s| m.max(s.velocity.abs())),
-        Start::Velocities(v) => v.iter().fold(0.0f64, |m, v| m.max(v.abs())),
-        Start::Wave { peak, .. } => *peak,
-    };
-    let (v, x) = run::scales(setup, v_max);
+    let (v, x) = run::scales(setup, largest_velocity(setup));
     let law = setup.contacts[0];
     let force = law.stiffness * x.powf(law.exponent);
     for (what, value, low) in [
@@ -220,6 +223,45 @@ fn check_scales(setup: &Setup) -> Result<()> {
         if !(low..=1e150).contains(&value) {
             return Err(ChainError::Scale { what, value, low }.into());
         }
+    }
+    Ok(())
+}
+
+fn largest_velocity(setup: &Setup) -> f64 {
+    match &setup.start {
+        Start::Strikers(s) => s.iter().fold(0.0f64, |m, s| m.max(s.velocity.abs())),
+        Start::Velocities(v) => v.iter().fold(0.0f64, |m, v| m.max(v.abs())),
+        Start::Wave { peak, .. } => *peak,
+    }
+}
+
+/// Refuses an end time whose run would take longer than [`MAX_DURATION`] units of the
+/// motion's time (or [`HARD_MAX_DURATION`] with `force`) before any of it is integrated.
+fn check_duration(setup: &Setup, force: bool) -> Result<()> {
+    let Some(t) = setup.end_time else {
+        return Ok(());
+    };
+    let unit = run::time_unit(setup, largest_velocity(setup));
+    let units = t / unit;
+    if units > HARD_MAX_DURATION {
+        let limit = HARD_MAX_DURATION;
+        return Err(ChainError::FarTooLongRun {
+            t,
+            units,
+            unit,
+            limit,
+        }
+        .into());
+    }
+    if units > MAX_DURATION && !force {
+        let limit = MAX_DURATION;
+        return Err(ChainError::LongRun {
+            t,
+            units,
+            unit,
+            limit,
+        }
+        .into());
     }
     Ok(())
 }
@@ -387,6 +429,7 @@ pub fn simulate_setup(
 ) -> Result<ChainRun> {
     setup.validate(force)?;
     check_scales(setup)?;
+    check_duration(setup, force)?;
     observe.validate(setup.balls())?;
     let series_balls: Vec<usize> = observe.series_balls.iter().map(|b| b - 1).collect();
     let plan = Plan {

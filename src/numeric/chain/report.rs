@@ -5,7 +5,7 @@ use std::fmt::{self, Write};
 
 use serde::{Serialize, Serializer};
 
-use super::{ChainRun, Profile, RunStats, Setup, Snapshot, Start, Trace};
+use super::{ChainRun, End, Profile, RunStats, Setup, Snapshot, Start, Trace};
 
 /// A run with what it was started from.
 #[derive(Clone, Copy, Debug)]
@@ -108,19 +108,32 @@ impl fmt::Display for Report<'_> {
         let st = run.stats;
         writeln!(
             f,
-            "ran to t = {:.6}: {} steps, {} rejected, {} events",
-            run.final_time, st.steps, st.rejected, st.events
+            "ran to t = {}: {} steps, {} rejected, {} events",
+            Decimals(run.final_time, 6),
+            st.steps,
+            st.rejected,
+            st.events
         )?;
+        // A wall pushes: the chain's momentum then changes by the walls' impulse.
+        let walled = matches!(setup.left, End::Wall(_)) || matches!(setup.right, End::Wall(_));
+        let momentum = if walled {
+            "momentum change (P_final - P_0)/|P_0| (the walls push)"
+        } else {
+            "momentum error"
+        };
         writeln!(
             f,
-            "energy error (E_final - E_0)/E_0 = {:.2e}; largest drift of KE + PE = {:.2e}; momentum error = {:.2e}",
+            "energy error (E_final - E_0)/E_0 = {:.2e}; largest drift of KE + PE = {:.2e}; {momentum} = {:.2e}",
             run.energy_error, run.max_energy_drift, run.momentum_error
         )?;
         if let Some(d) = run.delay {
             writeln!(
                 f,
-                "delay between successive peaks (steady, fitted over balls {}..{}) = {:.12} (spread {:.1e})",
-                d.first_ball, d.last_ball, d.mean, d.spread
+                "delay between successive peaks (steady, fitted over balls {}..{}) = {} (spread {:.1e})",
+                d.first_ball,
+                d.last_ball,
+                Decimals(d.mean, 12),
+                d.spread
             )?;
         }
         writeln!(f, "final velocities:")?;
@@ -178,5 +191,21 @@ impl Trace {
             s.push('\n');
         }
         s
+    }
+}
+
+/// A value with a fixed number of decimals, or in scientific notation with as many digits
+/// where fixed decimals would print hundreds of digits or none (a chain of stiffness 1e-300
+/// runs to t = 1e122).
+struct Decimals(f64, usize);
+
+impl fmt::Display for Decimals {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Decimals(x, digits) = *self;
+        if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+            write!(f, "{x:.digits$}")
+        } else {
+            write!(f, "{x:.digits$e}")
+        }
     }
 }

@@ -451,6 +451,23 @@ pub(super) fn scales(setup: &Setup, v0: f64) -> (f64, f64) {
     (v0, ln_x.exp())
 }
 
+/// The motion's own time: the compression scale over the velocity scale.
+pub(super) fn time_unit(setup: &Setup, v0: f64) -> f64 {
+    let (v, x) = scales(setup, v0);
+    x / v
+}
+
+/// Steps (accepted and rejected) a run may take before it is taken to be stuck: about 25
+/// a ball cross the chain, and a run to an end time keeps colliding between walls (110 to
+/// 180 a unit of [`time_unit`] for 20 to 60 balls, growing with the length), so it gets
+/// ten times that for its duration.
+fn step_budget(balls: usize, duration: Option<f64>) -> usize {
+    let crossing = 100_000.0 + 10_000.0 * balls as f64;
+    let colliding = duration.map_or(0.0, |units| units * (1_000.0 + 20.0 * balls as f64));
+    // Saturates: the duration is bounded before the run (HARD_MAX_DURATION).
+    (crossing + colliding) as usize
+}
+
 /// The initial velocities and compressions of a setup.
 pub(super) fn initial_state(setup: &Setup, model: &Model) -> Result<(Vec<f64>, Vec<f64>)> {
     let n = setup.balls();
@@ -541,8 +558,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     let options = Options {
         rtol: setup.tolerance,
         atol,
-        // About 25 steps per ball are needed; this only stops a run that cannot finish.
-        max_steps: 100_000 + 10_000 * n,
+        max_steps: step_budget(n, setup.end_time.map(|t| t / time_unit(setup, v_max))),
         ..Options::default()
     };
     let mut solver = if z.is_empty() {

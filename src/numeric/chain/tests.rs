@@ -400,6 +400,24 @@ fn a_wall_is_a_mirror() {
     assert!(b.momentum_error.abs() < 1e-13, "{:e}", b.momentum_error);
 }
 
+/// Between walls the balls never stop colliding, at about 100 steps a unit of time: a run
+/// to an end time gets a step budget for its duration (it once failed at t = 2512 for 20
+/// balls, asked for 5000, on a budget meant only for the wave's crossing).
+#[test]
+fn a_long_run_between_walls_reaches_its_end_time() {
+    let balls = 10;
+    let mut s = Setup::struck(balls, ContactLaw::HERTZ, 1.0, DEFAULT_TOLERANCE);
+    s.left = End::Wall(ContactLaw::HERTZ);
+    s.right = End::Wall(ContactLaw::HERTZ);
+    s.end_time = Some(3000.0);
+    let run = simulate_setup(&s, &Observe::default(), false, &crate::progress::Quiet).unwrap();
+    assert_eq!(run.final_time, 3000.0);
+    let attempts = run.stats.steps + run.stats.rejected;
+    assert!(attempts > 100_000 + 10_000 * balls, "{attempts}");
+    // Thousands of collisions later energy still holds (the error grows with the time).
+    assert!(run.energy_error.abs() < 1e-9, "{:e}", run.energy_error);
+}
+
 #[test]
 fn every_configuration_conserves() {
     let quiet = &crate::progress::Quiet;
@@ -581,10 +599,23 @@ fn bad_input_is_rejected_with_a_reason() {
     let mut s = base.clone();
     s.start = Start::Velocities(vec![1.0; 9]);
     cases.push((s, "9 initial velocities"));
+    // Between walls, an end time beyond MAX_DURATION units of x/v (1.093 here) without
+    // force, and beyond HARD_MAX_DURATION with it, is refused before the run.
+    let mut walled = base.clone();
+    walled.right = End::Wall(ContactLaw::HERTZ);
+    walled.left = End::Wall(ContactLaw::HERTZ);
+    walled.end_time = Some(1.1 * MAX_DURATION * 1.093);
+    cases.push((walled.clone(), "without --force"));
+    let mut s = walled.clone();
+    s.end_time = Some(1e300);
+    cases.push((s, "even with --force"));
     for (setup, what) in cases {
         let message = bad(simulate_setup(&setup, &none, false, quiet));
         assert!(message.contains(what), "{message} (expected {what})");
     }
+    walled.end_time = Some(1.1 * HARD_MAX_DURATION * 1.093);
+    let message = bad(simulate_setup(&walled, &none, true, quiet));
+    assert!(message.contains("even with --force"), "{message}");
     bad(simulate(
         &good,
         &Observe {

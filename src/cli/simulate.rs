@@ -250,17 +250,21 @@ pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
             None => Vec::new(),
         };
     }
+    let profile_config = profile_config(&a, &setup, paper)?;
     let start = std::time::Instant::now();
     let mut run = chain::simulate_setup(&setup, &observe, a.force, &ctx.progress)?;
     if a.series.is_some() && a.series_times.is_none() {
         // The default grid needs the length of the run: run again on it.
-        let steps = (run.final_time / 0.5).ceil() as usize;
+        let steps = (run.final_time / 0.5).floor() as usize;
         observe.series_times = (0..=steps).map(|i| 0.5 * i as f64).collect();
         run = chain::simulate_setup(&setup, &observe, a.force, &ctx.progress)?;
     }
     let seconds = start.elapsed().as_secs_f64();
     eprintln!("solitary: simulated in {:.3} s", seconds);
-    let profile = profile(&a, &setup, paper)?;
+    let profile = match profile_config {
+        Some((config, ball, s)) => Some(chain::unit_delay_profile(&config, ball, &s)?),
+        None => None,
+    };
     let report = chain::Report {
         setup: &setup,
         run: &run,
@@ -285,8 +289,13 @@ pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
     Ok(Outcome::Success)
 }
 
-/// The unit-delay velocity profile of `--profile-ball`, for the paper's chain only.
-fn profile(a: &SimulateArgs, setup: &Setup, paper: bool) -> Result<Option<chain::Profile>> {
+/// What the unit-delay velocity profile of `--profile-ball` needs (the paper's chain only),
+/// checked before the run.
+fn profile_config(
+    a: &SimulateArgs,
+    setup: &Setup,
+    paper: bool,
+) -> Result<Option<(ChainConfig, usize, Vec<f64>)>> {
     let Some(ball) = a.profile_ball else {
         return Ok(None);
     };
@@ -302,5 +311,6 @@ fn profile(a: &SimulateArgs, setup: &Setup, paper: bool) -> Result<Option<chain:
         tolerance: setup.tolerance,
     };
     let s: Vec<f64> = (0..=240).map(|i| -6.0 + 0.05 * i as f64).collect();
-    Ok(Some(chain::unit_delay_profile(&config, ball, &s)?))
+    chain::check_profile(&config, ball, &s)?;
+    Ok(Some((config, ball, s)))
 }

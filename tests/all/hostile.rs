@@ -348,6 +348,44 @@ fn the_numeric_side_refuses_bad_input_quickly() {
 }
 
 /// A scratch directory, removed when the guard goes out of scope.
+/// What `simulate` is asked for beside the run is checked before the run: its only line on
+/// stderr is the refusal (not "simulated in" first; the profile once ran 100 000 balls
+/// before saying the ball was out of range).
+#[test]
+fn simulate_refuses_its_extras_before_the_run() {
+    let cases: [&[&str]; 3] = [
+        &["simulate", "--balls", "100000", "--profile-ball", "100000"],
+        &[
+            "simulate",
+            "--balls",
+            "10",
+            "--wall",
+            "both",
+            "--until",
+            "100",
+            "--snapshot",
+            "200",
+        ],
+        &[
+            "simulate",
+            "--balls",
+            "10",
+            "--until",
+            "5",
+            "--series",
+            "1",
+            "--series-times",
+            "0,6",
+        ],
+    ];
+    for args in cases {
+        let r = run_for(args, Duration::from_secs(10));
+        assert_eq!(r.code, Some(2), "{args:?}: {}", r.stderr);
+        assert_eq!(r.stderr.lines().count(), 1, "{args:?}: {}", r.stderr);
+        assert!(r.stdout.is_empty(), "{args:?}");
+    }
+}
+
 fn scratch() -> tempfile::TempDir {
     tempfile::Builder::new()
         .prefix("solitary-hostile-")

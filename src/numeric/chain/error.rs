@@ -77,6 +77,14 @@ pub enum ChainError {
     },
     #[error("{what} times must be finite and not negative (got {t:e})")]
     ObservationTime { what: &'static str, t: f64 },
+    #[error(
+        "a {what} time of {t} is after the end time {end}, where the motion stops being computed"
+    )]
+    AfterEnd {
+        what: &'static str,
+        t: f64,
+        end: f64,
+    },
     #[error("{count} samples requested; at most {limit} are recorded")]
     TooManySamples { count: usize, limit: usize },
     #[error("the profile needs a ball between 2 and {last} (got {ball})")]

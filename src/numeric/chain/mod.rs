@@ -282,13 +282,20 @@ pub struct Observe {
 }
 
 impl Observe {
-    fn validate(&self, balls: usize) -> Result<()> {
+    /// Past an end time the balls are still colliding (between walls, say), so nothing is
+    /// observed there; past the end of a run that stops by itself they fly freely and are.
+    fn validate(&self, balls: usize, end_time: Option<f64>) -> Result<()> {
         for (what, times) in [
             ("snapshot", &self.snapshot_times),
             ("series", &self.series_times),
         ] {
             if let Some(&t) = times.iter().find(|t| !(**t >= 0.0 && t.is_finite())) {
                 return Err(ChainError::ObservationTime { what, t }.into());
+            }
+            if let Some(end) = end_time
+                && let Some(&t) = times.iter().find(|&&t| t > end)
+            {
+                return Err(ChainError::AfterEnd { what, t, end }.into());
             }
         }
         if let Some(&ball) = self.series_balls.iter().find(|&&b| b == 0 || b > balls) {
@@ -430,7 +437,7 @@ pub fn simulate_setup(
     setup.validate(force)?;
     check_scales(setup)?;
     check_duration(setup, force)?;
-    observe.validate(setup.balls())?;
+    observe.validate(setup.balls(), setup.end_time)?;
     let series_balls: Vec<usize> = observe.series_balls.iter().map(|b| b - 1).collect();
     let plan = Plan {
         landings: &observe.snapshot_times,
@@ -444,12 +451,9 @@ pub fn simulate_setup(
     Ok(run)
 }
 
-/// Samples the velocity of `ball` (`2..N`) rescaled to unit delay at the given `s`.
-///
-/// Two runs: the first measures the ball's peak time and the delay, the second stops
-/// exactly at each `t = t_peak + b s`, so that far from the crest the samples keep the
-/// relative accuracy of integrated values. Every `s` must give `t >= 0`.
-pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<Profile> {
+/// Checks what [`unit_delay_profile`] checks before its two runs, for a caller that has
+/// other work to do before it.
+pub fn check_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<()> {
     config.validate()?;
     if ball < 2 || ball >= config.balls {
         return Err(ChainError::ProfileBall {
@@ -461,6 +465,16 @@ pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Resul
     if let Some(&s) = s.iter().find(|s| !s.is_finite()) {
         return Err(ChainError::ProfileSample { s }.into());
     }
+    Ok(())
+}
+
+/// Samples the velocity of `ball` (`2..N`) rescaled to unit delay at the given `s`.
+///
+/// Two runs: the first measures the ball's peak time and the delay, the second stops
+/// exactly at each `t = t_peak + b s`, so that far from the crest the samples keep the
+/// relative accuracy of integrated values. Every `s` must give `t >= 0`.
+pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<Profile> {
+    check_profile(config, ball, s)?;
     let first = simulate(config, &Observe::default())?;
     let delay = first.delay.ok_or(ChainError::TooShortForDelay {
         balls: config.balls,

@@ -613,6 +613,14 @@ fn bad_input_is_rejected_with_a_reason() {
         let message = bad(simulate_setup(&setup, &none, false, quiet));
         assert!(message.contains(what), "{message} (expected {what})");
     }
+    // Past the end time the balls between walls are still colliding: nothing is observed.
+    walled.end_time = Some(100.0);
+    let late = Observe {
+        snapshot_times: vec![200.0],
+        ..none.clone()
+    };
+    let message = bad(simulate_setup(&walled, &late, false, quiet));
+    assert!(message.contains("after the end time 100"), "{message}");
     walled.end_time = Some(1.1 * HARD_MAX_DURATION * 1.093);
     let message = bad(simulate_setup(&walled, &none, true, quiet));
     assert!(message.contains("even with --force"), "{message}");

@@ -11,7 +11,7 @@ use solitary::numeric::chain::{
 
 use crate::args;
 use crate::arrays::{vector, with_nan};
-use crate::errors::input_error;
+use crate::errors::{self, input_error};
 use crate::json::to_python;
 use crate::progress::PyProgress;
 
@@ -247,19 +247,21 @@ pub fn simulate<'py>(
         snapshot_times: snapshot.into_iter().collect(),
         ..Observe::default()
     };
+    let config = ChainConfig {
+        balls: setup.balls(),
+        exponent: n,
+        striker_velocity: striker,
+        tolerance: setup.tolerance,
+    };
+    let samples = profile_samples();
+    if let Some(ball) = profile_ball {
+        chain::check_profile(&config, ball, &samples).map_err(|e| errors::to_py(py, &e))?;
+    }
     let progress = PyProgress::new(progress);
     let result = py.detach(|| {
         let run = chain::simulate_setup(&setup, &observe, force, &progress)?;
         let profile = profile_ball
-            .map(|ball| {
-                let config = ChainConfig {
-                    balls: setup.balls(),
-                    exponent: n,
-                    striker_velocity: striker,
-                    tolerance: setup.tolerance,
-                };
-                chain::unit_delay_profile(&config, ball, &profile_samples())
-            })
+            .map(|ball| chain::profile_after(&config, &run, ball, &samples))
             .transpose()?;
         Ok((run, profile))
     });

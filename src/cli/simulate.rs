@@ -262,7 +262,7 @@ pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
     let seconds = start.elapsed().as_secs_f64();
     eprintln!("solitary: simulated in {:.3} s", seconds);
     let profile = match profile_config {
-        Some((config, ball, s)) => Some(chain::unit_delay_profile(&config, ball, &s)?),
+        Some((config, ball, s)) => Some(chain::profile_after(&config, &run, ball, &s)?),
         None => None,
     };
     let report = chain::Report {

@@ -476,6 +476,19 @@ pub fn check_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<()>
 pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<Profile> {
     check_profile(config, ball, s)?;
     let first = simulate(config, &Observe::default())?;
+    profile_after(config, &first, ball, s)
+}
+
+/// [`unit_delay_profile`] after its first run, `first` (a run of `config`, observed in any
+/// way: observing does not change the motion beyond the tolerance), so that a caller that
+/// has one does not run it again. Checks as [`check_profile`] does.
+pub fn profile_after(
+    config: &ChainConfig,
+    first: &ChainRun,
+    ball: usize,
+    s: &[f64],
+) -> Result<Profile> {
+    check_profile(config, ball, s)?;
     let delay = first.delay.ok_or(ChainError::TooShortForDelay {
         balls: config.balls,
     })?;

@@ -35,7 +35,7 @@ pub struct PhysicalArgs {
     /// Poisson's ratio of the beads, in (-1, 0.5).
     #[arg(long, value_name = "NU", allow_hyphen_values = true)]
     pub poisson: Option<f64>,
-    /// Density of the beads (e.g. 7800kg/m^3, 7.8g/cm^3).
+    /// Density of the beads (e.g. 7800kg/m^3, 7.8g/cm^3, 7800kg/m3).
     #[arg(long, value_name = "RHO", value_parser = density, allow_hyphen_values = true)]
     pub density: Option<f64>,
     /// Bead diameter, which is also the spacing of the touching beads (e.g. 4.76mm).

@@ -1,7 +1,8 @@
 //! Numbers with SI units: `4.76mm`, `10 N`, `0.5m/s`, `200GPa`, `7.8 g/cm^3`, `1.2e10 N/m^1.5`,
 //! or a plain number in SI base units.
 //!
-//! A unit is a product of symbols, each optionally raised to a power (`m^3`, `m^1.5`, `m³`) and
+//! A unit is a product of symbols, each optionally raised to a power (`m^3`, `m^1.5`, `m³`, or
+//! digits right after the symbol as engineers write it, `kg/m3`) and
 //! divided by with `/` (`kg/m^3`, `N/m^1.5`); `*`, `·` or a space multiply (`N s`). The symbols
 //! are `m`, `g`, `s`, `N`, `Pa`, `J`, each with an optional SI prefix (`f p n u µ m c k M G T`).
 //! Symbols are case-sensitive, as in SI (`mPa` is a millipascal, `MPa` a megapascal).
@@ -346,8 +347,16 @@ fn symbol(s: &str) -> Option<(i32, Dimension)> {
     base(rest).map(|(p, d)| (p + power, d))
 }
 
-/// An optional power after a symbol (`^3`, `^-1`, `^1.5`, `²`, `³`), 1 if none.
+/// An optional power after a symbol (`^3`, `^-1`, `^1.5`, `²`, `³`, or unsigned digits
+/// right after it, `3` in `m3`), 1 if none.
 fn power(s: &str) -> Option<(f64, &str)> {
+    let digits = s
+        .char_indices()
+        .find(|(_, c)| !(c.is_ascii_digit() || *c == '.'))
+        .map_or(s.len(), |(i, _)| i);
+    if digits > 0 {
+        return Some((s[..digits].parse().ok()?, &s[digits..]));
+    }
     if let Some(rest) = s.strip_prefix('^') {
         let (value, length) = leading_number(rest)?;
         return Some((value, &rest[length..]));
@@ -380,6 +389,13 @@ mod tests {
             ("7.8 g/cm^3", Quantity::Density, 7800.0),
             ("7800", Quantity::Density, 7800.0),
             ("7800 kg/m³", Quantity::Density, 7800.0),
+            ("7800kg/m3", Quantity::Density, 7800.0),
+            ("7.8 g/cm3", Quantity::Density, 7800.0),
+            (
+                "1.2e10 N/m1.5",
+                Quantity::Stiffness { exponent: 1.5 },
+                1.2e10,
+            ),
             ("25 µm", Quantity::Length, 25e-6),
             ("25um", Quantity::Length, 25e-6),
             ("3 ms", Quantity::Time, 3e-3),

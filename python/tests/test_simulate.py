@@ -95,3 +95,9 @@ def test_a_wall_reflects_the_wave():
     # momentum around.
     assert run["max_energy_drift"] < 1e-10
     assert (m * v).sum() < 0
+
+
+def test_velocities_given_ball_by_ball_have_no_striker_velocity():
+    run = solitary.simulate(velocities=[1.0, 0.0, 0.0, 0.0, -1.0])
+    assert run["balls"] == 5 and run["striker_velocity"] is None
+    assert solitary.simulate(5)["striker_velocity"] == 1.0

@@ -32,15 +32,15 @@ pub enum InitArg {
 
 #[derive(Args)]
 pub struct SimulateArgs {
-    /// Number of balls (at least 2; at most 100000 without --force, which take about 7 s and 25 MB; at most 10000000 even with --force).
-    #[arg(long, default_value_t = 100)]
-    pub balls: usize,
-    /// Exponent of the force law [x]^n of every contact, n > 1.
-    #[arg(long, default_value_t = 1.5)]
-    pub n: f64,
-    /// Initial velocity of ball 1, > 0 (in units of the paper's scaled velocity).
-    #[arg(long, default_value_t = 1.0)]
-    pub striker: f64,
+    /// Number of balls (at least 2; at most 100000 without --force, which take about 7 s and 25 MB; at most 10000000 even with --force) [default: 100, or as many as --masses gives].
+    #[arg(long)]
+    pub balls: Option<usize>,
+    /// Exponent of the force law [x]^n of every contact, n > 1 [default: 1.5].
+    #[arg(long)]
+    pub n: Option<f64>,
+    /// Initial velocity of ball 1, > 0 (in units of the paper's scaled velocity) [default: 1].
+    #[arg(long)]
+    pub striker: Option<f64>,
     /// Mass of ball 1, the striker (the other balls have mass 1).
     #[arg(long, value_name = "M")]
     pub striker_mass: Option<f64>,
@@ -101,6 +101,8 @@ pub struct SimulateArgs {
 
 /// Chain and velocity files are read whole; 64 MiB holds well over a million velocities.
 const MAX_INPUT_BYTES: u64 = 64 << 20;
+/// The paper's chain.
+const DEFAULT_BALLS: usize = 100;
 
 fn bad(message: String) -> Error {
     Error::Usage(message)
@@ -137,7 +139,10 @@ fn setup(a: &SimulateArgs) -> Result<Setup> {
 }
 
 fn file_setup(a: &SimulateArgs, path: &std::path::Path) -> Result<Setup> {
-    let flags = a.masses.is_some()
+    let flags = a.balls.is_some()
+        || a.n.is_some()
+        || a.striker.is_some()
+        || a.masses.is_some()
         || a.striker_mass.is_some()
         || a.wall.is_some()
         || a.precompression.is_some()
@@ -145,7 +150,7 @@ fn file_setup(a: &SimulateArgs, path: &std::path::Path) -> Result<Setup> {
         || a.init != InitArg::Striker;
     if flags {
         return Err(bad(
-                "--chain describes the whole chain: drop --masses, --striker-mass, --wall, --precompression, --velocities and --init".into(),
+                "--chain describes the whole chain: drop --balls, --n, --striker, --masses, --striker-mass, --wall, --precompression, --velocities and --init".into(),
             ));
     }
     let text = solitary::io::read_text(path, MAX_INPUT_BYTES)?;
@@ -159,10 +164,39 @@ fn file_setup(a: &SimulateArgs, path: &std::path::Path) -> Result<Setup> {
     Ok(s)
 }
 
+impl SimulateArgs {
+    fn n(&self) -> f64 {
+        self.n.unwrap_or(1.5)
+    }
+
+    fn striker(&self) -> f64 {
+        self.striker.unwrap_or(1.0)
+    }
+}
+
 fn flag_setup(a: &SimulateArgs) -> Result<Setup> {
-    let balls = match (&a.masses, &a.velocities) {
-        (Some(m), _) => m.len(),
-        _ => a.balls,
+    if a.velocities.is_some() && a.init == InitArg::Wave {
+        return Err(bad("give --velocities or --init wave, not both".into()));
+    }
+    let velocities = a.velocities.as_deref().map(read_velocities).transpose()?;
+    // The chain is as long as --balls says, or as the masses or velocities given.
+    let mut counts = [
+        ("--balls", a.balls),
+        ("--masses", a.masses.as_ref().map(Vec::len)),
+        ("--velocities", velocities.as_ref().map(Vec::len)),
+    ]
+    .into_iter()
+    .filter_map(|(flag, count)| count.map(|c| (flag, c)));
+    let balls = match counts.next() {
+        None => DEFAULT_BALLS,
+        Some((first, balls)) => {
+            if let Some((other, count)) = counts.find(|&(_, c)| c != balls) {
+                return Err(bad(format!(
+                    "{first} gives {balls} balls but {other} gives {count}"
+                )));
+            }
+            balls
+        }
     };
     if balls > chain::HARD_MAX_BALLS {
         return Err(chain::ChainError::FarTooManyBalls {
@@ -180,18 +214,18 @@ fn flag_setup(a: &SimulateArgs) -> Result<Setup> {
     }
     // The travelling-wave start takes its peak from --striker too, so a wave moving left or at
     // rest is refused here rather than simulated as an empty run.
-    if !(a.striker.is_finite() && a.striker > 0.0) {
+    if !(a.striker().is_finite() && a.striker() > 0.0) {
         return Err(bad(format!(
             "--striker must be a positive velocity, got {}",
-            a.striker
+            a.striker()
         )));
     }
     let law = ContactLaw {
         stiffness: 1.0,
-        exponent: a.n,
+        exponent: a.n(),
     };
     let tolerance = a.tol.unwrap_or_else(|| chain::tolerance_for(balls));
-    let mut s = Setup::struck(balls.max(2), law, a.striker, tolerance);
+    let mut s = Setup::struck(balls.max(2), law, a.striker(), tolerance);
     s.masses.truncate(balls);
     s.contacts.truncate(balls.saturating_sub(1));
     if let Some(m) = &a.masses {
@@ -210,22 +244,22 @@ fn flag_setup(a: &SimulateArgs) -> Result<Setup> {
     }
     s.precompression = a.precompression.unwrap_or(0.0);
     s.end_time = a.until;
-    s.start = start(a, balls)?;
+    s.start = start(a, velocities, balls);
     Ok(s)
 }
 
-fn start(a: &SimulateArgs, balls: usize) -> Result<Start> {
-    Ok(match &a.velocities {
-        Some(path) => Start::Velocities(read_velocities(path)?),
+fn start(a: &SimulateArgs, velocities: Option<Vec<f64>>, balls: usize) -> Start {
+    match velocities {
+        Some(v) => Start::Velocities(v),
         None if a.init == InitArg::Wave => Start::Wave {
             crest: 20.min(balls),
-            peak: a.striker,
+            peak: a.striker(),
         },
         None => Start::Strikers(vec![Striker {
             ball: 1,
-            velocity: a.striker,
+            velocity: a.striker(),
         }]),
-    })
+    }
 }
 
 pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
@@ -233,8 +267,8 @@ pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
     let paper = setup
         == ChainConfig {
             balls: setup.balls(),
-            exponent: a.n,
-            striker_velocity: a.striker,
+            exponent: a.n(),
+            striker_velocity: a.striker(),
             tolerance: setup.tolerance,
         }
         .setup();
@@ -269,8 +303,6 @@ pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
         setup: &setup,
         run: &run,
         profile: profile.as_ref(),
-        n: a.n,
-        striker_velocity: a.striker,
         with_setup: a.chain.is_some() || !setup.has_unit_masses_and_free_ends(),
     };
     let text = if a.format == ReportFormat::Json {
@@ -306,8 +338,8 @@ fn profile_config(
     }
     let config = ChainConfig {
         balls: setup.balls(),
-        exponent: a.n,
-        striker_velocity: a.striker,
+        exponent: a.n(),
+        striker_velocity: a.striker(),
         tolerance: setup.tolerance,
     };
     let s: Vec<f64> = (0..=240).map(|i| -6.0 + 0.05 * i as f64).collect();

@@ -295,6 +295,52 @@ fn latex_rows_are_filled_as_tex_measures_them() {
     }
 }
 
+/// The JSON's `n` and `striker_velocity` are the chain's (a chain file's, not the flags'
+/// defaults), and the ball count follows whatever gives it, or is refused where two disagree.
+#[test]
+fn simulate_reports_the_chain_it_ran() {
+    let dir = scratch("chain");
+    let file = dir.path().join("c.toml");
+    std::fs::write(
+        &file,
+        "balls = 5\nexponent = 2.0\nstrikers = [{ ball = 1, velocity = 3.0 }]\n",
+    )
+    .unwrap();
+    let path = file.to_str().unwrap();
+    let o = solitary(&["simulate", "--chain", path, "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!((s["balls"].as_u64(), s["n"].as_f64()), (Some(5), Some(2.0)));
+    assert_eq!(s["striker_velocity"].as_f64(), Some(3.0));
+    let o = solitary(&["simulate", "--chain", path, "--n", "3"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("drop --balls, --n"), "{}", stderr(&o));
+
+    let velocities = dir.path().join("v.txt");
+    std::fs::write(&velocities, "1 0 0 0 -1\n").unwrap();
+    let v = velocities.to_str().unwrap();
+    let o = solitary(&["simulate", "--velocities", v, "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(s["balls"].as_u64(), Some(5));
+    assert!(s["striker_velocity"].is_null());
+    for (args, says) in [
+        (
+            &["--velocities", v, "--balls", "6"][..],
+            "--balls gives 6 balls but --velocities gives 5",
+        ),
+        (
+            &["--balls", "10", "--masses", "1,2"],
+            "--balls gives 10 balls but --masses gives 2",
+        ),
+        (&["--velocities", v, "--init", "wave"], "not both"),
+    ] {
+        let o = solitary(&[&["simulate"][..], args].concat());
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
+    }
+}
+
 #[test]
 fn numeric_commands_give_the_documented_json_fields() {
     let o = solitary(&["wave", "--n", "1.5", "--format", "json"]);

@@ -14,9 +14,6 @@ pub struct Report<'a> {
     pub run: &'a ChainRun,
     /// A ball's velocity rescaled to unit delay, if asked for.
     pub profile: Option<&'a Profile>,
-    /// The exponent and striker velocity as asked (a chain file gives its own in `setup`).
-    pub n: f64,
-    pub striker_velocity: f64,
     /// Whether the JSON carries the whole `setup` (worth it only when it is not the paper's
     /// uniform free chain).
     pub with_setup: bool,
@@ -25,8 +22,11 @@ pub struct Report<'a> {
 #[derive(Serialize)]
 struct Json<'a> {
     balls: usize,
+    /// The first contact's exponent (every contact's, unless `setup` says otherwise).
     n: f64,
-    striker_velocity: f64,
+    /// The first striker's velocity, or the launched wave's peak; none for velocities given
+    /// ball by ball.
+    striker_velocity: Option<f64>,
     tolerance: f64,
     final_velocities: &'a [f64],
     energy_error: f64,
@@ -61,8 +61,12 @@ impl Serialize for Report<'_> {
         let run = self.run;
         Json {
             balls: self.setup.balls(),
-            n: self.n,
-            striker_velocity: self.striker_velocity,
+            n: self.setup.contacts[0].exponent,
+            striker_velocity: match &self.setup.start {
+                Start::Strikers(s) => s.first().map(|s| s.velocity),
+                Start::Wave { peak, .. } => Some(*peak),
+                Start::Velocities(_) => None,
+            },
             tolerance: self.setup.tolerance,
             final_velocities: &run.final_velocities,
             energy_error: run.energy_error,

@@ -95,9 +95,13 @@ pub fn parse(text: &str, path: &str, force: bool) -> Result<Setup> {
         serde_json::from_str(text).map_err(|e| fail(e.to_string()))?
     } else {
         toml::from_str(text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].lines().count().max(1));
+            let line = e.span().map(|s| {
+                text.as_bytes()[..s.start.min(text.len())]
+                    .iter()
+                    .filter(|&&b| b == b'\n')
+                    .count()
+                    + 1
+            });
             let message = e.message().replace('\n', " ");
             fail(match line {
                 Some(l) => format!("line {l}: {message}"),

@@ -649,3 +649,54 @@ fn bad_input_is_rejected_with_a_reason() {
         Err(Error::Chain(_))
     ));
 }
+
+/// Every example chain file in the repository reads and validates, and a bad file is refused
+/// with one line that says where.
+#[test]
+fn chain_files_read_and_bad_ones_say_where() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/chains");
+    let mut examples = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.display().to_string();
+        if !(name.ends_with(".toml") || name.ends_with(".json")) {
+            continue;
+        }
+        let setup = file::parse(&std::fs::read_to_string(&path).unwrap(), &name, false)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        setup
+            .validate(false)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        examples += 1;
+    }
+    assert!(examples >= 7, "{examples} examples");
+    for (text, path, says) in [
+        (
+            "balls = 3\nfoo = 1\n",
+            "c.toml",
+            "c.toml: line 2: unknown field `foo`",
+        ),
+        ("balls = 3x\n", "c.toml", "line 1"),
+        (
+            "{\"balls\": 3, \"foo\": 1}",
+            "c.json",
+            "unknown field `foo`",
+        ),
+        (
+            "balls = 3\nmasses = [1, 2]\n",
+            "c.toml",
+            "masses gives 2 balls but balls gives 3",
+        ),
+        ("masses = [1, -2]\n", "c.toml", "ball 2"),
+        ("exponent = 1.0\n", "c.toml", "exponent"),
+    ] {
+        let message = match file::parse(text, path, false).and_then(|s| s.validate(false)) {
+            Err(e) => e.to_string(),
+            Ok(()) => panic!("{text:?} was accepted"),
+        };
+        assert!(
+            message.contains(says) && !message.contains('\n'),
+            "{text:?}: {message}"
+        );
+    }
+}

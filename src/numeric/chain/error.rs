@@ -101,6 +101,10 @@ pub enum ChainError {
     ProfileOverflow { delay: f64, exponent: f64 },
     #[error("the simulation produced non-finite values")]
     NonFinite,
+    #[error(
+        "the chain's energy changed by {error:.2e} of its initial value over the run (more than {limit:e}): the motion is not to be trusted"
+    )]
+    EnergyNotKept { error: f64, limit: f64 },
     #[error("chain file {path}: {message}")]
     File { path: String, message: String },
 }
@@ -111,7 +115,8 @@ impl ChainError {
         match self {
             ChainError::NoPeak { .. }
             | ChainError::ProfileOverflow { .. }
-            | ChainError::NonFinite => Kind::Failed,
+            | ChainError::NonFinite
+            | ChainError::EnergyNotKept { .. } => Kind::Failed,
             _ => Kind::BadInput,
         }
     }

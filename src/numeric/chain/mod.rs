@@ -448,6 +448,7 @@ pub fn simulate_setup(
     let record = run::run(setup, &plan, progress)?;
     let run = summarize(setup, observe, record);
     check_finite(&run)?;
+    check_energy(&run)?;
     Ok(run)
 }
 
@@ -595,6 +596,25 @@ fn summarize(setup: &Setup, observe: &Observe, record: Record) -> ChainRun {
             widest: record.widest,
         },
     }
+}
+
+/// An energy error above this is a motion not to be trusted, whatever the tolerance: the
+/// runs here keep theirs below `1e-9` (a chain between walls to 5 000 time units: `2e-10`),
+/// and a contact lost by the event logic once gave `3e-2`.
+pub const MAX_ENERGY_ERROR: f64 = 1e-3;
+
+/// Refuses a run whose final state, counted afresh, has not kept the energy it started with
+/// (the running count, [`ChainRun::max_energy_drift`], follows the runs and could miss a
+/// contact lost between them).
+fn check_energy(run: &ChainRun) -> Result<()> {
+    if run.energy_error.abs() > MAX_ENERGY_ERROR {
+        return Err(ChainError::EnergyNotKept {
+            error: run.energy_error,
+            limit: MAX_ENERGY_ERROR,
+        }
+        .into());
+    }
+    Ok(())
 }
 
 /// The integrator never accepts a non-finite state, so this is a guard, not a filter.

@@ -1120,6 +1120,13 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
 /// change a velocity by `atol`. Such compressions are integration error rather than motion
 /// (behind the wave errors are absolute, Appendix A). Each closes again only if its
 /// compression climbs back to that level.
+///
+/// The compression itself must be below the level's compression, not only its force: a
+/// contact that had just closed at that compression has a force a rounding below the level
+/// (the power does not invert exactly), and was opened again at once with its compression
+/// above its closing level, where its further rise was no crossing. Its balls then passed
+/// through each other (at an interface of two contact laws, one ball 0.36 into the next,
+/// and the chain gained 3% of its energy).
 fn release(
     chain: &mut Chain,
     z: &[f64],
@@ -1138,10 +1145,14 @@ fn release(
                 continue;
             }
             let law = chain.sys.model.law[c];
-            if law.force(z[run.x(c)]) < level {
-                chain.sys.toggle(c);
-                chain.sys.closing_at[c] = (level / law.stiffness).powf(1.0 / law.exponent);
-                released += 1;
+            let x = z[run.x(c)];
+            if law.force(x) < level {
+                let closing_at = (level / law.stiffness).powf(1.0 / law.exponent);
+                if x < closing_at {
+                    chain.sys.toggle(c);
+                    chain.sys.closing_at[c] = closing_at;
+                    released += 1;
+                }
             }
         }
     }

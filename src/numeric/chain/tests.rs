@@ -418,6 +418,31 @@ fn a_long_run_between_walls_reaches_its_end_time() {
     assert!(run.energy_error.abs() < 1e-9, "{:e}", run.energy_error);
 }
 
+/// At an interface of two contact laws a released contact closes again at its level; it
+/// was once released again at once (its force a rounding below the level) and its balls
+/// passed through each other: by t = 180 the chain had gained 3% of its energy, unseen by
+/// the running count.
+#[test]
+fn a_contact_closing_at_its_release_level_stays_closed() {
+    let soft = ContactLaw::HERTZ;
+    let stiff = ContactLaw {
+        stiffness: 2.0,
+        exponent: 2.5,
+    };
+    let mut s = Setup::struck(100, soft, 1.0, DEFAULT_TOLERANCE);
+    for c in &mut s.contacts[49..] {
+        *c = stiff;
+    }
+    s.end_time = Some(180.0);
+    let run = simulate_setup(&s, &Observe::default(), false, &crate::progress::Quiet).unwrap();
+    let stats = run.stats;
+    assert!(
+        stats.unresolved_releases > 0 && stats.contact_closings > 0,
+        "{stats:?}"
+    );
+    assert!(run.energy_error.abs() < 1e-12, "{:e}", run.energy_error);
+}
+
 #[test]
 fn every_configuration_conserves() {
     let quiet = &crate::progress::Quiet;

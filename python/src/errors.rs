@@ -8,9 +8,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyType;
-use solitary::engine::EngineError;
 use solitary::error::{Error, Kind};
-use solitary::numeric::chain::ChainError;
 
 static INPUT_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 static COMPUTATION_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
@@ -36,20 +34,7 @@ pub fn input_error(py: Python<'_>, message: impl Into<String>) -> PyErr {
 
 /// The message, with the command line's `--force` said the Python way.
 fn message(err: &Error) -> String {
-    match err {
-        Error::Engine(EngineError::OrderTooHigh {
-            order,
-            limit,
-            estimated_seconds,
-        }) => format!(
-            "order {order} would take about {} (the limit without force=True is {limit})",
-            solitary::text::duration(*estimated_seconds)
-        ),
-        Error::Chain(ChainError::TooManyBalls { balls, limit }) => format!(
-            "at most {limit} balls are simulated without force=True (got {balls}; time and memory grow in proportion)"
-        ),
-        _ => err.to_string().replace("--force", "force=True"),
-    }
+    err.to_string().replace("--force", "force=True")
 }
 
 /// A library error as the matching Python exception.

@@ -47,7 +47,7 @@ pub struct WaveArgs {
     /// |t| up to 6, except where the far field would need more than its node budget (from
     /// about n = 3: at 20 digits n = 4 reaches 4.8, n = 20 1.8), which the error then gives;
     /// further where the core serves (near n = 1 the wave is wide: n = 1.02 at 20 digits
-    /// to about 25).
+    /// to 19.6).
     #[arg(long, value_name = "TIMES", allow_hyphen_values = true)]
     pub t: Option<String>,
     /// Go past the cost limit on --digits.

@@ -477,7 +477,7 @@ pub fn check_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<()>
 pub fn unit_delay_profile(config: &ChainConfig, ball: usize, s: &[f64]) -> Result<Profile> {
     check_profile(config, ball, s)?;
     let first = simulate(config, &Observe::default())?;
-    profile_after(config, &first, ball, s)
+    profile_checked(config, &first, ball, s)
 }
 
 /// [`unit_delay_profile`] after its first run, `first` (a run of `config`, observed in any
@@ -490,6 +490,15 @@ pub fn profile_after(
     s: &[f64],
 ) -> Result<Profile> {
     check_profile(config, ball, s)?;
+    profile_checked(config, first, ball, s)
+}
+
+fn profile_checked(
+    config: &ChainConfig,
+    first: &ChainRun,
+    ball: usize,
+    s: &[f64],
+) -> Result<Profile> {
     let delay = first.delay.ok_or(ChainError::TooShortForDelay {
         balls: config.balls,
     })?;

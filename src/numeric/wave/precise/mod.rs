@@ -83,10 +83,10 @@ pub const MAX_N: f64 = 20.0;
 /// The most significant digits computed.
 pub const MAX_DIGITS: usize = 1000;
 /// The largest `|t|` the far field is marched to; the core may serve further out (near
-/// `n = 1` the wave is wide: at `n = 1.02` and 20 digits, to about `|t| = 25`). Its cost grows with the nodes, about 64
-/// per delay near the crest and one per unit of `ln v` far out: `n = 3/2` to `|t| = 4`
-/// takes 40 s at 32 digits). From about `n = 3` the node budget ends it sooner
-/// ([`WaveError::FarFieldTooDeep`] says where).
+/// `n = 1` the wave is wide: at `n = 1.02` and 20 digits, to `|t| = 19.6`). The march's cost
+/// grows with its nodes, about 64 per delay near the crest and one per unit of `ln v` far
+/// out (`n = 3/2` to `|t| = 4` takes 40 s at 32 digits). From about `n = 3` the node budget
+/// ends it sooner ([`WaveError::FarFieldTooDeep`] says where).
 pub const MAX_REACH: f64 = 6.0;
 /// Values come from the core where `v` (or `R`) is at least this fraction of its peak (or
 /// a smaller one where the core's accuracy allows), from the far field below.

@@ -238,8 +238,8 @@ impl Sample {
 ///     With ``digits``: the largest ``|t|`` at which ``at`` will be asked for values.
 ///     Default 0, the core alone (``|t|`` up to where its own error leaves the digits asked:
 ///     ``PreciseWave.domain`` says where); beyond it the far field is marched, to
-///     ``|t| = 6`` at most, which takes about half a minute at 32 digits for ``|t| = 6``
-///     at n = 3/2. Near n = 1 the core serves further (n = 1.02, 20 digits: to 19.6);
+///     ``|t| = 6`` at most, which takes about 21 s at 20 digits for ``|t| = 6`` at
+///     n = 3/2. Near n = 1 the core serves further (n = 1.02, 20 digits: to 19.6);
 ///     a reach beyond both is refused.
 /// force : bool
 ///     Allow ``digits`` above 50.

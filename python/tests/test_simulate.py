@@ -101,3 +101,13 @@ def test_velocities_given_ball_by_ball_have_no_striker_velocity():
     run = solitary.simulate(velocities=[1.0, 0.0, 0.0, 0.0, -1.0])
     assert run["balls"] == 5 and run["striker_velocity"] is None
     assert solitary.simulate(5)["striker_velocity"] == 1.0
+
+
+def test_a_run_to_an_end_time_reports_its_time():
+    calls = []
+    solitary.simulate(10, wall="both", until=3000.0,
+                      progress=lambda label, done, total: calls.append((label, done, total)))
+    assert all("to t = 3000" in label and total == 1000 for label, _, total in calls)
+    done = [d for _, d, _ in calls]
+    assert done == sorted(done) and done[-1] == 1000
+    assert any(0 < d < 1000 for d in done), done

@@ -451,6 +451,9 @@ pub(super) fn scales(setup: &Setup, v0: f64) -> (f64, f64) {
     (v0, ln_x.exp())
 }
 
+/// The steps of a run's progress to its end time.
+const PERMILLE: u64 = 1000;
+
 /// The motion's own time: the compression scale over the velocity scale.
 pub(super) fn time_unit(setup: &Setup, v0: f64) -> f64 {
     let (v, x) = scales(setup, v0);
@@ -612,13 +615,27 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     // The runs' state after each step, in one buffer for the whole run.
     let mut z: Vec<f64> = Vec::new();
     let end_time = setup.end_time.unwrap_or(f64::INFINITY);
-    progress.stage(&format!("simulating the chain of {n} balls"), n as u64);
+    // A run to an end time is measured by its time (between walls the wave reaches the far
+    // end early and keeps going), any other by the balls the wave has reached.
+    let (label, total) = if end_time.is_finite() {
+        (
+            format!("simulating the chain of {n} balls to t = {end_time}"),
+            PERMILLE,
+        )
+    } else {
+        (format!("simulating the chain of {n} balls"), n as u64)
+    };
+    progress.stage(&label, total);
     let mut iterations: u64 = 0;
     loop {
         iterations += 1;
         if iterations.is_multiple_of(1024) {
             checkpoint(progress)?;
-            progress.advance(latest_peak.map_or(0, |j| j as u64 + 1));
+            progress.advance(if end_time.is_finite() {
+                (now / end_time * PERMILLE as f64) as u64
+            } else {
+                latest_peak.map_or(0, |j| j as u64 + 1)
+            });
         }
         let landing = landing_order
             .get(next_landing)
@@ -762,7 +779,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
             break;
         }
     }
-    progress.advance(n as u64);
+    progress.advance(total);
 
     // From here on every ball flies freely: later requests see the final state.
     let t = now;

@@ -10,7 +10,7 @@ use super::model::{Active, Model, Run, Watch};
 use super::setup::{Setup, Start};
 use super::wave_start;
 use crate::error::Result;
-use crate::ode::{Advance, Dop853, EventHit, Options, Stats};
+use crate::ode::{Advance, Direction, Dop853, EventHit, Options, Stats};
 use crate::progress::{Progress, checkpoint};
 
 /// Balls at rest kept in a run beyond the last disturbed one, on a side where the run meets
@@ -1087,15 +1087,16 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
             }
         }
     };
+    let run = *run_of(&chain.sys.runs, c.saturating_sub(1));
     if !chain.sys.is_open(c) {
         chain.sys.toggle(c);
         chain.switched = true;
         record.openings += 1;
+        onto_its_side(chain, z, run.x(c), c, Direction::Falling);
         // A ball at rest beyond a boundary contact that opens feels the change.
         join(chain);
         return;
     }
-    let run = *run_of(&chain.sys.runs, c.saturating_sub(1));
     let va = if left_in {
         z[run.v(c - 1)]
     } else {
@@ -1110,12 +1111,15 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
         chain.sys.toggle(c);
         chain.switched = true;
         record.closings += 1;
+        onto_its_side(chain, z, run.x(c), c, Direction::Rising);
         join(chain);
         return;
     }
-    // The balls meet slower than the velocity resolution: an instantaneous collision.
+    // The balls meet slower than the velocity resolution: an instantaneous collision, after
+    // which the contact stays open.
     let (wa, wb) = bounce(&chain.sys.model, c, va, vb);
     record.instantaneous += 1;
+    onto_its_side(chain, z, run.x(c), c, Direction::Falling);
     for (inside, j, w) in [(left_in, c.wrapping_sub(1), wa), (right_in, c, wb)] {
         if j >= n {
             continue;
@@ -1130,6 +1134,24 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
             chain.predict(j + 1);
         }
     }
+}
+
+/// Puts contact `c` (its compression in `z[slot]`), which has just crossed its level going
+/// `towards`, strictly on the side it crossed to. The root is located to a few ulps of the
+/// time, so the compression there can lie a rounding on the side it came from; the watch
+/// for the crossing back then starts on the wrong side and sees no sign change if the
+/// contact turns back within the next step. A wall contact that opened at `+3.6e-16` and
+/// closed again 0.005 later, inside one step, stayed open while its ball went 0.34 into the
+/// wall.
+fn onto_its_side(chain: &mut Chain, z: &mut [f64], slot: usize, c: usize, towards: Direction) {
+    let (x, level) = (z[slot], chain.sys.closing_at[c]);
+    let placed = match towards {
+        Direction::Falling if x >= level => level.next_down(),
+        Direction::Rising if x <= level => level.next_up(),
+        _ => return,
+    };
+    z[slot] = placed;
+    chain.params_changed = true;
 }
 
 /// Opens the closed contacts of the runs whose balls have both passed their peak and whose

@@ -444,6 +444,27 @@ fn a_contact_closing_at_its_release_level_stays_closed() {
 }
 
 #[test]
+fn a_contact_turning_back_within_a_step_is_seen() {
+    // Between walls at a loose tolerance, contacts open and close again within one step.
+    // The roots were located on the side the contact came from, so that its crossing back
+    // made no sign change: balls passed through each other (7 balls, n = 2: the energy grew
+    // 7.3 times; 29 balls: 1 340 times).
+    for balls in [7, 29] {
+        let law = ContactLaw {
+            stiffness: 1.0,
+            exponent: 2.0,
+        };
+        let mut s = Setup::struck(balls, law, 1.0, 1e-10);
+        s.left = End::Wall(law);
+        s.right = End::Wall(law);
+        s.end_time = Some(600.0);
+        let run = simulate_setup(&s, &Observe::default(), false, &crate::progress::Quiet).unwrap();
+        assert!(run.stats.contact_closings > 500, "{:?}", run.stats);
+        assert!(run.energy_error.abs() < 1e-7, "{:e}", run.energy_error);
+    }
+}
+
+#[test]
 fn every_configuration_conserves() {
     let quiet = &crate::progress::Quiet;
     let mut dimer = Setup::struck(40, ContactLaw::HERTZ, 1.0, DEFAULT_TOLERANCE);

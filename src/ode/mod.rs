@@ -81,6 +81,13 @@ const MIN_GROWTH: f64 = 1.0 / 3.0;
 const MAX_GROWTH: f64 = 6.0;
 /// The estimate behaves like `h^8`.
 const ERROR_EXPONENT: f64 = 1.0 / 8.0;
+/// The largest shrink of a step whose error's order was measured by two rejections.
+const MAX_MEASURED_SHRINK: f64 = 100.0;
+/// A measured order above this is left to the 8th-order rule: a step across a contact
+/// opening shows about 5.4, a mix of the kink inside it and the smooth parts, and aiming at
+/// it moved the landings that decide when a two-ball contact ends. A step from a closing
+/// shows `n + 1` (2.5 for Hertz contacts).
+const MAX_MEASURED_ORDER: f64 = 5.0;
 /// How much the 3rd-order estimate tempers the 5th-order one (Hairer's choice).
 const THIRD_ORDER_WEIGHT: f64 = 0.01;
 /// A step that would end this close to the end time is stretched to land on it, rather
@@ -561,6 +568,8 @@ impl Dop853 {
         std::mem::swap(&mut self.y_prev, &mut self.y);
         let t0 = self.t;
         let mut after_rejection = false;
+        // The last rejected attempt from `t0`: its step and error.
+        let mut rejected: Option<(f64, f64)> = None;
         loop {
             let mut h = self.h.min(self.options.max_step);
             let landing = t0 + LANDING_SLACK * h >= t_end;
@@ -609,12 +618,8 @@ impl Dop853 {
             }
             after_rejection = true;
             self.stats.rejected += 1;
-            let shrink = if err.is_finite() {
-                err.powf(ERROR_EXPONENT) / SAFETY
-            } else {
-                f64::INFINITY
-            };
-            self.h = h / shrink.min(1.0 / MIN_GROWTH);
+            self.h = h / rejection_shrink(h, err, rejected);
+            rejected = err.is_finite().then_some((h, err));
         }
     }
 
@@ -858,6 +863,27 @@ impl Dop853 {
         (self.dense_t0, self.dense_h, self.dense_end) = (t0, h, self.t);
         self.dense_ready = true;
     }
+}
+
+/// How much to shrink a rejected step `h` of error `err`, given the attempt rejected before
+/// it from the same point. Where the solution is not smooth at the start of the step (a
+/// Hertz contact that has just closed: its force grows like `s^1.5`), the error behaves like
+/// `h^2.5`, not `h^8`: shrinking by the 8th root, at most 3 times per try, took about nine
+/// rejections to find the step. Two rejections measure the order the error actually has, and
+/// the third try aims at it.
+fn rejection_shrink(h: f64, err: f64, before: Option<(f64, f64)>) -> f64 {
+    if !err.is_finite() {
+        return 1.0 / MIN_GROWTH;
+    }
+    let default = (err.powf(ERROR_EXPONENT) / SAFETY).min(1.0 / MIN_GROWTH);
+    let Some((h0, e0)) = before else {
+        return default;
+    };
+    let order = (e0 / err).ln() / (h0 / h).ln();
+    if !(order.is_finite() && order > 1.0 && order < MAX_MEASURED_ORDER) {
+        return default;
+    }
+    (err.powf(1.0 / order) / SAFETY).clamp(default, MAX_MEASURED_SHRINK)
 }
 
 /// `out = y0 + h * sum_j row[j] * k[j]`, accumulating the increment before adding it so

@@ -529,3 +529,38 @@ fn a_step_taken_back_and_a_state_replaced() {
         "{y:?}"
     );
 }
+
+/// `y' = (t - t0)^1.5` from `t0` on, and nothing before: the right-hand side of a Hertz
+/// contact that closes at `t0`.
+struct Closing {
+    at: Option<f64>,
+}
+
+impl System for Closing {
+    fn rhs(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) {
+        dy[0] = self.at.map_or(0.0, |t0| (t - t0).max(0.0).powf(1.5));
+    }
+}
+
+#[test]
+fn a_step_from_a_closing_measures_its_order() {
+    let mut sys = Closing { at: None };
+    let mut solver = Dop853::new(&mut sys, 0.0, &[0.0], Options::default()).unwrap();
+    while solver.advance(&mut sys, 1.0).unwrap() != Advance::Reached {}
+    sys.at = Some(1.0);
+    solver.system_changed(&mut sys).unwrap();
+    let before = solver.stats().rejected;
+    solver.advance(&mut sys, 3.0).unwrap();
+    // The step kept from the quiet part is far too long for an error of order h^2.5: two
+    // rejections measure that order and the third try is taken (shrinking by the 8th root,
+    // at most 3 times per try, took nine).
+    let rejected = solver.stats().rejected - before;
+    assert!(rejected <= 3, "{rejected} rejections");
+    while solver.advance(&mut sys, 3.0).unwrap() != Advance::Reached {}
+    let exact = 2f64.powf(2.5) / 2.5;
+    assert!(
+        (solver.state()[0] / exact - 1.0).abs() < 1e-9,
+        "{}",
+        solver.state()[0]
+    );
+}

@@ -166,8 +166,9 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 /// dict
 ///     The fields of ``solitary simulate --format json``: ``balls``, ``n``,
 ///     ``striker_velocity``, ``tolerance``, ``final_velocities`` (array, ball 1 first),
-///     ``energy_error``, ``max_energy_drift``, ``momentum_error``, ``delay``, ``delay_spread``
-///     and ``delay_balls`` (None for a chain too short to measure them), ``peak_times`` and
+///     ``energy_error``, ``max_energy_drift``, ``momentum_error``, ``delay``, ``delay_spread``,
+///     ``delay_balls`` and ``delay_steady`` (None for a chain too short to measure them;
+///     ``delay_steady`` False where the gaps never settle, as between walls), ``peak_times`` and
 ///     ``peak_velocities`` (arrays, NaN for a ball without a maximum), ``final_time``,
 ///     ``stats`` (dict); ``setup`` for a chain other than uniform with free ends; with
 ///     ``snapshot``, ``snapshot`` = ``{"time", "crest", "velocities"}``; with
@@ -286,6 +287,7 @@ pub fn simulate<'py>(
         "delay_balls",
         run.delay.map(|x| (x.first_ball, x.last_ball)),
     )?;
+    d.set_item("delay_steady", run.delay.map(|x| x.steady))?;
     d.set_item("peak_times", with_nan(py, &run.peak_times))?;
     d.set_item("peak_velocities", with_nan(py, &run.peak_velocities))?;
     d.set_item("final_time", run.final_time)?;

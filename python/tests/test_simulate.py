@@ -55,7 +55,7 @@ def test_the_papers_run(paper_run):
 def test_the_steady_wave_is_the_exact_wave(paper_run):
     # Scaled to the measured delay, the exact wave's peak is what the balls in the middle reach.
     delay = paper_run["delay"]
-    assert paper_run["delay_spread"] < 1e-6
+    assert paper_run["delay_spread"] < 1e-6 and paper_run["delay_steady"] is True
     peak = solitary.wave(1.5, delay=delay).peak_velocity
     middle = paper_run["peak_velocities"][40:60]
     np.testing.assert_allclose(middle, peak, rtol=1e-6)
@@ -111,3 +111,8 @@ def test_a_run_to_an_end_time_reports_its_time():
     done = [d for _, d, _ in calls]
     assert done == sorted(done) and done[-1] == 1000
     assert any(0 < d < 1000 for d in done), done
+
+
+def test_a_wave_still_forming_has_no_steady_delay():
+    run = solitary.simulate(10)
+    assert run["delay_steady"] is False and run["delay_spread"] > 1e-3

@@ -10,6 +10,8 @@
 //! scatter (median and median absolute deviation); the range extends from the middle as far
 //! as every gap stays within five times that scatter (and a few ulps of the times) of the
 //! centre; the delay is the least-squares slope of peak time against ball number over it.
+//! Where no such stretch exists the middle half is fitted; either way the delay is marked
+//! unsteady unless its gaps agree to [`STEADY_SPREAD`].
 
 use serde::Serialize;
 
@@ -26,10 +28,18 @@ pub struct Delay {
     /// Ball numbers (`1..=N`) of the first and last peak used.
     pub first_ball: usize,
     pub last_ball: usize,
+    /// Whether the gaps settled: a stretch of them was found, and they agree to
+    /// [`STEADY_SPREAD`] of the delay. Otherwise (a wave still forming on a short chain, or no
+    /// single wave at all, as between walls) the fit describes no travelling wave.
+    pub steady: bool,
 }
 
 /// Gaps this many times the robust scatter away from the centre are the transient.
 const SPREAD_FACTOR: f64 = 5.0;
+/// The largest spread of the gaps, relative to the delay, of a steady wave. On the paper's
+/// chain the spread is 5e-13 of the delay; on a chain of 10 balls, where the wave is still
+/// forming, 1.5e-2.
+pub const STEADY_SPREAD: f64 = 1e-6;
 /// Fewest peaks to fit.
 const MIN_PEAKS: usize = 4;
 
@@ -71,8 +81,8 @@ pub(super) fn measure(peak_times: &[Option<f64>]) -> Option<Delay> {
     while last + 2 < n && steady(last) {
         last += 1;
     }
-    if !steady(mid) || last < first + MIN_PEAKS - 1 {
-        // No settled stretch: fall back to the middle half.
+    let settled = steady(mid) && last >= first + MIN_PEAKS - 1;
+    if !settled {
         first = lo;
         last = hi;
     }
@@ -106,5 +116,6 @@ pub(super) fn measure(peak_times: &[Option<f64>]) -> Option<Delay> {
         residual,
         first_ball: first + 1,
         last_ball: last + 1,
+        steady: settled && max - min <= STEADY_SPREAD * slope.abs(),
     })
 }

@@ -101,7 +101,7 @@ mod setup;
 mod tests;
 mod wave_start;
 
-pub use delay::Delay;
+pub use delay::{Delay, STEADY_SPREAD};
 pub use error::ChainError;
 pub use report::Report;
 pub use setup::{ContactLaw, End, Setup, Start, Striker};

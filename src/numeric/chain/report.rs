@@ -5,7 +5,7 @@ use std::fmt::{self, Write};
 
 use serde::{Serialize, Serializer};
 
-use super::{ChainRun, End, Profile, RunStats, Setup, Snapshot, Start, Trace};
+use super::{ChainRun, End, Profile, RunStats, STEADY_SPREAD, Setup, Snapshot, Start, Trace};
 
 /// A run with what it was started from.
 #[derive(Clone, Copy, Debug)]
@@ -35,6 +35,8 @@ struct Json<'a> {
     delay: Option<f64>,
     delay_spread: Option<f64>,
     delay_balls: Option<[usize; 2]>,
+    /// Whether the gaps between successive peaks settled (see [`super::Delay::steady`]).
+    delay_steady: Option<bool>,
     peak_times: &'a [Option<f64>],
     peak_velocities: &'a [Option<f64>],
     final_time: f64,
@@ -75,6 +77,7 @@ impl Serialize for Report<'_> {
             delay: run.delay.map(|d| d.mean),
             delay_spread: run.delay.map(|d| d.spread),
             delay_balls: run.delay.map(|d| [d.first_ball, d.last_ball]),
+            delay_steady: run.delay.map(|d| d.steady),
             peak_times: &run.peak_times,
             peak_velocities: &run.peak_velocities,
             final_time: run.final_time,
@@ -131,9 +134,14 @@ impl fmt::Display for Report<'_> {
             run.energy_error, run.max_energy_drift, run.momentum_error
         )?;
         if let Some(d) = run.delay {
+            let fit = if d.steady {
+                "steady".to_string()
+            } else {
+                format!("NOT STEADY: the gaps differ by more than {STEADY_SPREAD:e} of it")
+            };
             writeln!(
                 f,
-                "delay between successive peaks (steady, fitted over balls {}..{}) = {} (spread {:.1e})",
+                "delay between successive peaks ({fit}; fitted over balls {}..{}) = {} (spread {:.1e})",
                 d.first_ball,
                 d.last_ball,
                 Decimals(d.mean, 12),

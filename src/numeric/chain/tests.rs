@@ -256,6 +256,7 @@ fn the_delay_is_the_steady_one() {
     // Past the transient (gaps converge by about 0.56 per ball) and short of the far end.
     assert!(delay.first_ball > 35 && delay.last_ball > 90, "{delay:?}");
     assert!(delay.spread < 1e-12 && delay.residual < 5e-13, "{delay:?}");
+    assert!(delay.steady);
     // An independent measure: the peak velocity of the simulated wave fixes its delay
     // through the exact wave and the scaling symmetry.
     let peaks: Vec<f64> = run.peak_velocities[delay.first_ball - 1..delay.last_ball]
@@ -441,6 +442,26 @@ fn a_contact_closing_at_its_release_level_stays_closed() {
         "{stats:?}"
     );
     assert!(run.energy_error.abs() < 1e-12, "{:e}", run.energy_error);
+}
+
+#[test]
+fn a_delay_without_a_settled_wave_is_not_steady() {
+    let quiet = &crate::progress::Quiet;
+    // Still forming: the gaps approach their limit by a factor of about 0.56 per ball.
+    let short = Setup::struck(10, ContactLaw::HERTZ, 1.0, DEFAULT_TOLERANCE);
+    // No single wave: balls bouncing between walls, each peaking when it happens to.
+    let mut walled = Setup::struck(20, ContactLaw::HERTZ, 1.0, DEFAULT_TOLERANCE);
+    walled.left = End::Wall(ContactLaw::HERTZ);
+    walled.right = End::Wall(ContactLaw::HERTZ);
+    walled.end_time = Some(300.0);
+    for s in [short, walled] {
+        let run = simulate_setup(&s, &Observe::default(), false, quiet).unwrap();
+        let delay = run.delay.expect("the middle balls peaked");
+        assert!(
+            !delay.steady && delay.spread > 1e-3 * delay.mean,
+            "{delay:?}"
+        );
+    }
 }
 
 #[test]

@@ -1142,7 +1142,9 @@ fn switch_contact(chain: &mut Chain, z: &mut [f64], c: usize, t: f64, record: &m
 /// for the crossing back then starts on the wrong side and sees no sign change if the
 /// contact turns back within the next step. A wall contact that opened at `+3.6e-16` and
 /// closed again 0.005 later, inside one step, stayed open while its ball went 0.34 into the
-/// wall.
+/// wall. Starting strictly below suffices for an open contact: with its own force off, its
+/// compression is convex in time (its balls' accelerations are `>= 0` behind and `<= 0`
+/// ahead), so within a step it falls and rises again at most once.
 fn onto_its_side(chain: &mut Chain, z: &mut [f64], slot: usize, c: usize, towards: Direction) {
     let (x, level) = (z[slot], chain.sys.closing_at[c]);
     let placed = match towards {

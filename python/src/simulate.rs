@@ -270,12 +270,7 @@ pub fn simulate<'py>(
     let d = PyDict::new(py);
     d.set_item("balls", setup.balls())?;
     d.set_item("n", n)?;
-    // As the command line's JSON: none where the velocities were given ball by ball.
-    let striker_velocity = match &setup.start {
-        Start::Velocities(_) => None,
-        _ => Some(striker),
-    };
-    d.set_item("striker_velocity", striker_velocity)?;
+    d.set_item("striker_velocity", setup.striker_velocity())?;
     d.set_item("tolerance", setup.tolerance)?;
     d.set_item("final_velocities", vector(py, run.final_velocities))?;
     d.set_item("energy_error", run.energy_error)?;

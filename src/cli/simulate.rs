@@ -101,8 +101,6 @@ pub struct SimulateArgs {
 
 /// Chain and velocity files are read whole; 64 MiB holds well over a million velocities.
 const MAX_INPUT_BYTES: u64 = 64 << 20;
-/// The paper's chain.
-const DEFAULT_BALLS: usize = 100;
 
 fn bad(message: String) -> Error {
     Error::Usage(message)
@@ -164,13 +162,15 @@ fn file_setup(a: &SimulateArgs, path: &std::path::Path) -> Result<Setup> {
     Ok(s)
 }
 
+/// Unset, `--balls`, `--n` and `--striker` are the paper's chain's.
 impl SimulateArgs {
     fn n(&self) -> f64 {
-        self.n.unwrap_or(1.5)
+        self.n.unwrap_or(ChainConfig::default().exponent)
     }
 
     fn striker(&self) -> f64 {
-        self.striker.unwrap_or(1.0)
+        self.striker
+            .unwrap_or(ChainConfig::default().striker_velocity)
     }
 }
 
@@ -188,7 +188,7 @@ fn flag_setup(a: &SimulateArgs) -> Result<Setup> {
     .into_iter()
     .filter_map(|(flag, count)| count.map(|c| (flag, c)));
     let balls = match counts.next() {
-        None => DEFAULT_BALLS,
+        None => ChainConfig::default().balls,
         Some((first, balls)) => {
             if let Some((other, count)) = counts.find(|&(_, c)| c != balls) {
                 return Err(bad(format!(

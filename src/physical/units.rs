@@ -350,12 +350,9 @@ fn symbol(s: &str) -> Option<(i32, Dimension)> {
 /// An optional power after a symbol (`^3`, `^-1`, `^1.5`, `²`, `³`, or unsigned digits
 /// right after it, `3` in `m3`), 1 if none.
 fn power(s: &str) -> Option<(f64, &str)> {
-    let digits = s
-        .char_indices()
-        .find(|(_, c)| !(c.is_ascii_digit() || *c == '.'))
-        .map_or(s.len(), |(i, _)| i);
-    if digits > 0 {
-        return Some((s[..digits].parse().ok()?, &s[digits..]));
+    if s.starts_with(|c: char| c.is_ascii_digit()) {
+        let (value, length) = leading_number(s)?;
+        return Some((value, &s[length..]));
     }
     if let Some(rest) = s.strip_prefix('^') {
         let (value, length) = leading_number(rest)?;

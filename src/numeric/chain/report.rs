@@ -64,11 +64,7 @@ impl Serialize for Report<'_> {
         Json {
             balls: self.setup.balls(),
             n: self.setup.contacts[0].exponent,
-            striker_velocity: match &self.setup.start {
-                Start::Strikers(s) => s.first().map(|s| s.velocity),
-                Start::Wave { peak, .. } => Some(*peak),
-                Start::Velocities(_) => None,
-            },
+            striker_velocity: self.setup.striker_velocity(),
             tolerance: self.setup.tolerance,
             final_velocities: &run.final_velocities,
             energy_error: run.energy_error,

@@ -83,6 +83,16 @@ impl Setup {
         self.masses.iter().all(|&m| m == 1.0) && self.left == End::Free && self.right == End::Free
     }
 
+    /// The first striker's velocity, or the launched wave's peak; none for velocities given
+    /// ball by ball.
+    pub fn striker_velocity(&self) -> Option<f64> {
+        match &self.start {
+            Start::Strikers(s) => s.first().map(|s| s.velocity),
+            Start::Wave { peak, .. } => Some(*peak),
+            Start::Velocities(_) => None,
+        }
+    }
+
     /// A uniform chain of `balls` balls of unit mass with free ends, contacts of `law`,
     /// struck at ball 1 with `velocity`.
     pub fn struck(balls: usize, law: ContactLaw, velocity: f64, tolerance: f64) -> Setup {

@@ -21,7 +21,7 @@ use solitary::error::Error;
 use solitary::figures::{
     self, CATALOGUE, EXPONENTS, Existing, FigureError, Figures, figure_numbers, info,
 };
-use solitary::numeric::chain::{ChainConfig, Observe, simulate, unit_delay_profile};
+use solitary::numeric::chain::{ChainConfig, Observe, SeriesTimes, simulate, unit_delay_profile};
 use solitary::numeric::eval::Formula;
 use solitary::numeric::nesterenko::Nesterenko;
 use solitary::numeric::wave::{Depth, EdgeOptions, solve};
@@ -404,7 +404,7 @@ fn check_chain_figures(read: &dyn Fn(usize) -> Vec<CsvSeries>) {
         &config,
         &Observe {
             series_balls: vec![50],
-            series_times: times.clone(),
+            series_times: SeriesTimes::At(times.clone()),
             ..Observe::default()
         },
     )

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 
 use solitary::numeric::chain::{
-    self, ChainConfig, ContactLaw, End, MAX_BALLS, Observe, Setup, Start, Striker,
+    self, ChainConfig, ContactLaw, End, MAX_BALLS, Observe, SeriesTimes, Setup, Start, Striker,
 };
 
 use super::args::ReportFormat;
@@ -85,7 +85,7 @@ pub struct SimulateArgs {
     /// with the chain's energy and momentum; written as CSV to --series-out.
     #[arg(long, value_delimiter = ',', value_name = "B1,B2,..")]
     pub series: Option<Vec<usize>>,
-    /// Times of the series: A:B:STEP or t1,t2,... (default 0:final time:0.5).
+    /// Times of the series: A:B:STEP or t1,t2,... (default: every 0.5 from 0 to the end of the run).
     #[arg(long, value_name = "TIMES", value_parser = parse_times, allow_hyphen_values = true)]
     pub series_times: Option<Times>,
     /// Where to write the series CSV (default: standard output after the report).
@@ -98,6 +98,9 @@ pub struct SimulateArgs {
     #[arg(long, short, value_name = "FILE")]
     pub out: Option<PathBuf>,
 }
+
+/// The step of the series' times when `--series-times` is not given.
+const SERIES_STEP: f64 = 0.5;
 
 /// Chain and velocity files are read whole; 64 MiB holds well over a million velocities.
 const MAX_INPUT_BYTES: u64 = 64 << 20;
@@ -280,19 +283,13 @@ pub fn run(a: SimulateArgs, ctx: &Context) -> Result<Outcome> {
         observe.series_balls = balls.clone();
         observe.positions = true;
         observe.series_times = match &a.series_times {
-            Some(times) => times.0.clone(),
-            None => Vec::new(),
+            Some(times) => SeriesTimes::At(times.0.clone()),
+            None => SeriesTimes::Every(SERIES_STEP),
         };
     }
     let profile_config = profile_config(&a, &setup, paper)?;
     let start = std::time::Instant::now();
-    let mut run = chain::simulate_setup(&setup, &observe, a.force, &ctx.progress)?;
-    if a.series.is_some() && a.series_times.is_none() {
-        // The default grid needs the length of the run: run again on it.
-        let steps = (run.final_time / 0.5).floor() as usize;
-        observe.series_times = (0..=steps).map(|i| 0.5 * i as f64).collect();
-        run = chain::simulate_setup(&setup, &observe, a.force, &ctx.progress)?;
-    }
+    let run = chain::simulate_setup(&setup, &observe, a.force, &ctx.progress)?;
     let seconds = start.elapsed().as_secs_f64();
     eprintln!("solitary: simulated in {:.3} s", seconds);
     let profile = match profile_config {

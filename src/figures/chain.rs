@@ -3,7 +3,7 @@
 use super::FigureError;
 use crate::analysis::tail::{C2, Tail, tail};
 use crate::error::Result;
-use crate::numeric::chain::{ChainConfig, ChainRun, Observe, Snapshot, simulate};
+use crate::numeric::chain::{ChainConfig, ChainRun, Observe, SeriesTimes, Snapshot, simulate};
 use crate::numeric::linspace;
 use crate::plot::{Annotation, Axis, Chart, Color, Curve, Legend, Marker};
 use crate::text::sig;
@@ -39,7 +39,7 @@ pub fn simulate_chain() -> Result<ChainData> {
     let observe = Observe {
         snapshot_times: Vec::new(),
         series_balls: FIG1_BALLS.to_vec(),
-        series_times: linspace(0.0, FIG1_END, steps + 1),
+        series_times: SeriesTimes::At(linspace(0.0, FIG1_END, steps + 1)),
         ..Observe::default()
     };
     let run = simulate(&config, &observe)?;

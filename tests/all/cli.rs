@@ -341,6 +341,47 @@ fn simulate_reports_the_chain_it_ran() {
     }
 }
 
+/// Without `--series-times` the series runs every 0.5 from 0 to the end of the run, which is
+/// known only when the run ends.
+#[test]
+fn a_series_runs_to_the_end_of_the_run() {
+    let dir = scratch("series");
+    let csv = dir.path().join("s.csv");
+    let path = csv.to_str().unwrap();
+    let args = [
+        "simulate", "--balls", "12", "--series", "1,12", "--format", "json",
+    ];
+    let o = solitary(&[&args[..], &["--series-out", path]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let end = report["final_time"].as_f64().unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let times: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), (end / 0.5).floor() as usize + 1, "{end}");
+    assert!(times.iter().enumerate().all(|(k, &t)| t == 0.5 * k as f64));
+    // The same times asked for explicitly give the same file.
+    let last = format!("0:{}:0.5", times.last().unwrap());
+    let again = dir.path().join("again.csv");
+    let o = solitary(
+        &[
+            &args[..],
+            &[
+                "--series-times",
+                &last,
+                "--series-out",
+                again.to_str().unwrap(),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&again).unwrap(), text);
+}
+
 #[test]
 fn numeric_commands_give_the_documented_json_fields() {
     let o = solitary(&["wave", "--n", "1.5", "--format", "json"]);

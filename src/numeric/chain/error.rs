@@ -85,6 +85,8 @@ pub enum ChainError {
         t: f64,
         end: f64,
     },
+    #[error("the series step must be positive and finite (got {step:e})")]
+    SeriesStep { step: f64 },
     #[error("{count} samples requested; at most {limit} are recorded")]
     TooManySamples { count: usize, limit: usize },
     #[error("the profile needs a ball between 2 and {last} (got {ball})")]

@@ -89,6 +89,7 @@
 //! By the scaling symmetry of Sec. II, a run with delay `b` gives the wave of unit delay,
 //! `v_unit(s) = b^((n+1)/(n-1)) v_k(t_peak_k + b s)`: [`unit_delay_profile`] samples it.
 
+mod clock;
 mod delay;
 mod earliest;
 mod error;
@@ -277,18 +278,35 @@ pub struct Observe {
     /// dense output): velocities and the forces of their two contacts; with `positions`
     /// their displacements too. Energy and momentum are recorded at the same times.
     pub series_balls: Vec<usize>,
-    pub series_times: Vec<f64>,
+    pub series_times: SeriesTimes,
     pub positions: bool,
+}
+
+/// When a series is sampled.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SeriesTimes {
+    /// At these times, in any order.
+    At(Vec<f64>),
+    /// Every `step` from 0 to the end of the run: its end time, or the time it stops by
+    /// itself, which is not known before it does.
+    Every(f64),
+}
+
+impl Default for SeriesTimes {
+    fn default() -> SeriesTimes {
+        SeriesTimes::At(Vec::new())
+    }
 }
 
 impl Observe {
     /// Past an end time the balls are still colliding (between walls, say), so nothing is
     /// observed there; past the end of a run that stops by itself they fly freely and are.
     fn validate(&self, balls: usize, end_time: Option<f64>) -> Result<()> {
-        for (what, times) in [
-            ("snapshot", &self.snapshot_times),
-            ("series", &self.series_times),
-        ] {
+        let listed: &[f64] = match &self.series_times {
+            SeriesTimes::At(times) => times,
+            SeriesTimes::Every(_) => &[],
+        };
+        for (what, times) in [("snapshot", &self.snapshot_times[..]), ("series", listed)] {
             if let Some(&t) = times.iter().find(|t| !(**t >= 0.0 && t.is_finite())) {
                 return Err(ChainError::ObservationTime { what, t }.into());
             }
@@ -301,9 +319,18 @@ impl Observe {
         if let Some(&ball) = self.series_balls.iter().find(|&&b| b == 0 || b > balls) {
             return Err(ChainError::NoSuchBall { ball, balls }.into());
         }
-        let count = self
-            .series_times
-            .len()
+        let times = match self.series_times {
+            SeriesTimes::At(ref times) => times.len(),
+            SeriesTimes::Every(step) => {
+                if !(step > 0.0 && step.is_finite()) {
+                    return Err(ChainError::SeriesStep { step }.into());
+                }
+                // Without an end time the grid's length is known only at the end: the run
+                // checks it as it grows.
+                end_time.map_or(0, |end| grid_length(end, step))
+            }
+        };
+        let count = times
             .saturating_mul(self.series_balls.len().max(1))
             .saturating_add(self.snapshot_times.len().saturating_mul(balls));
         if count > MAX_SAMPLES {
@@ -315,6 +342,12 @@ impl Observe {
         }
         Ok(())
     }
+}
+
+/// The number of times `0, step, 2 step, ..` up to `end` (saturating).
+fn grid_length(end: f64, step: f64) -> usize {
+    // `as` saturates a quotient too large for a usize.
+    ((end / step).floor() as usize).saturating_add(1)
 }
 
 /// The results of a run. Vectors over balls start with ball 1.
@@ -515,7 +548,7 @@ fn profile_checked(
     let plan = Plan {
         landings: &times,
         series_balls: &[],
-        series_times: &[],
+        series_times: &SeriesTimes::default(),
         positions: false,
     };
     let record = run::run(&config.setup(), &plan, &Quiet)?;
@@ -562,8 +595,12 @@ fn summarize(setup: &Setup, observe: &Observe, record: Record) -> ChainRun {
         })
         .collect();
     let samples = record.samples;
+    let times = match &observe.series_times {
+        SeriesTimes::At(times) => times.clone(),
+        SeriesTimes::Every(step) => (0..samples.energy.len()).map(|k| k as f64 * step).collect(),
+    };
     let series = (!observe.series_balls.is_empty()).then(|| Trace {
-        times: observe.series_times.clone(),
+        times,
         balls: observe.series_balls.clone(),
         velocities: samples.velocity,
         positions: observe.positions.then_some(samples.position),

@@ -5,10 +5,12 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::clock::{Clock, chronological};
 use super::earliest::Earliest;
 use super::model::{Active, Model, Run, Watch};
 use super::setup::{Setup, Start};
 use super::wave_start;
+use super::{ChainError, MAX_SAMPLES, SeriesTimes};
 use crate::error::Result;
 use crate::ode::{Advance, Direction, Dop853, EventHit, Options, Stats};
 use crate::progress::{Progress, checkpoint};
@@ -39,7 +41,7 @@ pub(super) struct Plan<'a> {
     /// Balls (0-based) whose velocities, forces and (if `positions`) displacements are read
     /// off the dense output at `series_times`; energy and momentum are recorded there too.
     pub series_balls: &'a [usize],
-    pub series_times: &'a [f64],
+    pub series_times: &'a SeriesTimes,
     pub positions: bool,
 }
 
@@ -54,6 +56,32 @@ pub(super) struct Samples {
     pub force_ahead: Vec<Vec<f64>>,
     pub energy: Vec<f64>,
     pub momentum: Vec<f64>,
+}
+
+impl Samples {
+    /// Makes sure sample `i` of `balls` balls has its place: a grid to the run's end grows
+    /// as the run goes, within `limit` samples (times times balls) like a listed one.
+    pub(super) fn make_room(&mut self, i: usize, balls: usize, limit: usize) -> Result<()> {
+        if i < self.energy.len() {
+            return Ok(());
+        }
+        let count = (i + 1).saturating_mul(balls.max(1));
+        if count > limit {
+            return Err(ChainError::TooManySamples { count, limit }.into());
+        }
+        let rows = [
+            &mut self.velocity,
+            &mut self.position,
+            &mut self.force_behind,
+            &mut self.force_ahead,
+        ];
+        for row in rows.into_iter().flatten() {
+            row.resize(i + 1, 0.0);
+        }
+        self.energy.resize(i + 1, 0.0);
+        self.momentum.resize(i + 1, 0.0);
+        Ok(())
+    }
 }
 
 pub(super) struct Record {
@@ -573,9 +601,9 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     let mut spent = Stats::default();
     let mut now = 0.0;
     let landing_order = chronological(plan.landings);
-    let series_order = chronological(plan.series_times);
+    let mut clock = Clock::new(plan.series_times);
     let nseries = plan.series_balls.len();
-    let ntimes = plan.series_times.len();
+    let ntimes = clock.listed();
     let grid = |rows: usize| vec![vec![0.0; ntimes]; rows];
     let mut record = Record {
         final_time: 0.0,
@@ -604,7 +632,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         retreats: 0,
         widest: 0,
     };
-    let (mut next_landing, mut next_sample) = (0, 0);
+    let mut next_landing = 0;
     // Compression below which a contact behind the wave is released; known once a ball has
     // peaked. A force F sustained for the whole run changes a velocity by F/m times its
     // duration, which the pace of the wave so far estimates; below `atol` it does not matter.
@@ -699,18 +727,15 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         }
         loop {
             let closing = chain.next_closing().filter(|c| c.t <= t);
-            let sample = series_order
-                .get(next_sample)
-                .map(|&i| plan.series_times[i])
-                .filter(|&ts| ts <= t);
+            let sample = clock.due(t);
             match (closing, sample) {
-                (Some(c), s) if s.is_none_or(|ts| c.t < ts) => {
+                (Some(c), s) if s.is_none_or(|(_, ts)| c.t < ts) => {
                     collide_outside(&mut chain, c, &mut record);
                 }
-                (_, Some(ts)) => {
-                    let i = series_order[next_sample];
+                (_, Some((i, ts))) => {
+                    record.samples.make_room(i, nseries, MAX_SAMPLES)?;
                     sample_at(&mut chain, solver.as_mut(), plan, i, ts, &mut record);
-                    next_sample += 1;
+                    clock.advance();
                 }
                 (None, None) => break,
                 (Some(_), None) => unreachable!("handled by the first arm"),
@@ -792,9 +817,10 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     for &i in &landing_order[next_landing..] {
         record.landed[i] = final_velocities.clone();
     }
-    for &i in &series_order[next_sample..] {
-        let ts = plan.series_times[i];
+    while let Some((i, ts)) = clock.after_end(t) {
+        record.samples.make_room(i, nseries, MAX_SAMPLES)?;
         sample_outside(&chain, plan, i, ts, &mut record);
+        clock.advance();
     }
     let mut energy = Sum::default();
     let mut momentum = Sum::default();
@@ -822,13 +848,6 @@ fn add_stats(total: &mut Stats, more: Stats) {
 
 fn run_of(runs: &[Run], j: usize) -> &Run {
     &runs[runs.partition_point(|r| r.last < j)]
-}
-
-/// Indices of `times` in increasing order of time.
-fn chronological(times: &[f64]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..times.len()).collect();
-    order.sort_by(|&a, &b| times[a].total_cmp(&times[b]));
-    order
 }
 
 /// Whether ball `j`, outside the runs, differs from rest.

@@ -283,7 +283,7 @@ fn positions_and_forces_follow_the_motion() {
     let observe = Observe {
         snapshot_times: times.clone(),
         series_balls: vec![1, 6, 7, 12],
-        series_times: times,
+        series_times: SeriesTimes::At(times),
         positions: true,
     };
     let run = simulate_setup(&config.setup(), &observe, false, &crate::progress::Quiet).unwrap();
@@ -311,6 +311,71 @@ fn positions_and_forces_follow_the_motion() {
     let last = s.times.len() - 1;
     let v = run.final_velocities[11];
     assert!((positions[3][last] - positions[3][last - 1] - 0.5 * v).abs() < 1e-12);
+}
+
+/// A grid to the end of a run that stops by itself, sampled as the run goes, is the grid a
+/// second run with the length known would sample, value for value; and it grows only within
+/// the limit on samples.
+#[test]
+fn a_grid_to_the_end_is_sampled_in_one_run() {
+    let config = ChainConfig {
+        balls: 12,
+        ..ChainConfig::default()
+    };
+    let observe = |times| Observe {
+        series_balls: vec![1, 6, 12],
+        series_times: times,
+        positions: true,
+        ..Observe::default()
+    };
+    let setup = config.setup();
+    let quiet = &crate::progress::Quiet;
+    let grid = simulate_setup(&setup, &observe(SeriesTimes::Every(0.25)), false, quiet).unwrap();
+    let steps = (grid.final_time / 0.25).floor() as usize;
+    let listed: Vec<f64> = (0..=steps).map(|k| k as f64 * 0.25).collect();
+    let known = simulate_setup(&setup, &observe(SeriesTimes::At(listed)), false, quiet).unwrap();
+    let (a, b) = (grid.series.unwrap(), known.series.unwrap());
+    assert_eq!(a.times.len(), steps + 1);
+    assert!(*a.times.last().unwrap() > grid.final_time - 0.25);
+    assert_eq!(a.times, b.times);
+    assert_eq!(a.velocities, b.velocities);
+    assert_eq!(a.positions, b.positions);
+    assert_eq!(a.forces_behind, b.forces_behind);
+    assert_eq!(a.energy, b.energy);
+    assert_eq!(grid.final_velocities, known.final_velocities);
+
+    // With an end time the grid is counted before the run.
+    let until = Setup {
+        end_time: Some(100.0),
+        ..setup.clone()
+    };
+    let fine = SeriesTimes::Every(100.0 / MAX_SAMPLES as f64);
+    let err = simulate_setup(&until, &observe(fine), false, quiet).unwrap_err();
+    assert!(
+        matches!(err, Error::Chain(ChainError::TooManySamples { count, .. }) if count > MAX_SAMPLES),
+        "{err}"
+    );
+    // Without one it is counted as it grows.
+    let mut samples = run::Samples::default();
+    for i in 0..4 {
+        samples.make_room(i, 3, 12).unwrap();
+    }
+    assert_eq!(samples.energy.len(), 4);
+    let err = samples.make_room(4, 3, 12).unwrap_err();
+    assert!(matches!(
+        err,
+        Error::Chain(ChainError::TooManySamples {
+            count: 15,
+            limit: 12
+        })
+    ));
+    for step in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let err = simulate_setup(&setup, &observe(SeriesTimes::Every(step)), false, quiet);
+        assert!(matches!(
+            err,
+            Err(Error::Chain(ChainError::SeriesStep { .. }))
+        ));
+    }
 }
 
 /// Two balls, the second at rest, meeting at unit speed through `k [x]^n`.

@@ -1,0 +1,66 @@
+//! The order in which a run meets the times it was asked to observe.
+
+use super::SeriesTimes;
+
+/// Indices of `times` in increasing order of time.
+pub(super) fn chronological(times: &[f64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..times.len()).collect();
+    order.sort_by(|&a, &b| times[a].total_cmp(&times[b]));
+    order
+}
+
+/// The sample times of a series in the order the run meets them, each with its place in the
+/// recorded grid.
+pub(super) struct Clock<'a> {
+    times: &'a SeriesTimes,
+    /// For listed times, their indices in time order.
+    order: Vec<usize>,
+    next: usize,
+}
+
+impl Clock<'_> {
+    pub fn new(times: &SeriesTimes) -> Clock<'_> {
+        let order = match times {
+            SeriesTimes::At(t) => chronological(t),
+            SeriesTimes::Every(_) => Vec::new(),
+        };
+        Clock {
+            times,
+            order,
+            next: 0,
+        }
+    }
+
+    /// The samples known before the run (a grid to the run's end is not).
+    pub fn listed(&self) -> usize {
+        match self.times {
+            SeriesTimes::At(t) => t.len(),
+            SeriesTimes::Every(_) => 0,
+        }
+    }
+
+    /// The next sample, its place in the grid and its time, if it is due by `t`.
+    pub fn due(&self, t: f64) -> Option<(usize, f64)> {
+        self.next_sample().filter(|&(_, ts)| ts <= t)
+    }
+
+    /// The next sample once the run has ended at `end` and every ball flies freely: listed
+    /// times are all served, a grid stops at the end.
+    pub fn after_end(&self, end: f64) -> Option<(usize, f64)> {
+        match self.times {
+            SeriesTimes::At(_) => self.next_sample(),
+            SeriesTimes::Every(_) => self.due(end),
+        }
+    }
+
+    pub fn advance(&mut self) {
+        self.next += 1;
+    }
+
+    fn next_sample(&self) -> Option<(usize, f64)> {
+        match self.times {
+            SeriesTimes::At(t) => self.order.get(self.next).map(|&i| (i, t[i])),
+            SeriesTimes::Every(step) => Some((self.next, self.next as f64 * step)),
+        }
+    }
+}

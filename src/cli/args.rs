@@ -43,7 +43,7 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Compute the exact travelling wave from the advance-delay equation (no asymptotics).
     Wave(wave::WaveArgs),
-    /// Simulate the chain struck at one end (paper Sec. III).
+    /// Simulate a chain: the paper's, struck at one end (Sec. III), or one of other masses, contacts, walls and starts.
     Simulate(simulate::SimulateArgs),
     /// Tabulate the truncated series and Nesterenko's approximation against the exact wave and the simulation.
     Validate(validate::ValidateArgs),

@@ -32,7 +32,7 @@ pub enum InitArg {
 
 #[derive(Args)]
 pub struct SimulateArgs {
-    /// Number of balls (at least 2; at most 100000 without --force, which take about 7 s and 25 MB; at most 10000000 even with --force) [default: 100, or as many as --masses gives].
+    /// Number of balls (at least 2; at most 100000 without --force, which take 7 to 9 s and 25 MB; at most 10000000 even with --force) [default: 100, or as many as --masses gives].
     #[arg(long)]
     pub balls: Option<usize>,
     /// Exponent of the force law [x]^n of every contact, n > 1 [default: 1.5].
@@ -69,7 +69,7 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "T")]
     pub until: Option<f64>,
     /// Integration tolerance (relative and absolute), at least 1e-15; default 1e-14 up to
-    /// 1000 balls, then 1e-14 * 1000/N down to 1e-15, so that energy is conserved to ~2e-13.
+    /// 1000 balls, then 1e-14 * 1000/N down to 1e-15, so that energy is conserved to about 5e-13 up to 10000 balls (5e-12 at 100000).
     #[arg(long)]
     pub tol: Option<f64>,
     /// Go past the limits of 100000 balls and of 1e7 time units.

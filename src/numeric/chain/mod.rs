@@ -119,7 +119,7 @@ use run::{Plan, Record};
 pub const DEFAULT_TOLERANCE: f64 = 1e-14;
 /// Below this a double-precision integration cannot meet its tolerance.
 pub const MIN_TOLERANCE: f64 = 1e-15;
-/// The longest chain simulated without `force`: 100 000 balls take about 7 s and 25 MB
+/// The longest chain simulated without `force`: 100 000 balls take 7 to 9 s and 25 MB
 /// (measured on a 2-core machine, release build).
 pub const MAX_BALLS: usize = 100_000;
 /// The longest chain simulated even with `force`: the state takes about 300 bytes a ball, so
@@ -138,8 +138,9 @@ pub const MAX_SAMPLES: usize = 50_000_000;
 
 /// The default tolerance for a chain of `balls` balls: [`DEFAULT_TOLERANCE`] up to 1 000
 /// balls, then shrinking in proportion to the length down to [`MIN_TOLERANCE`], so that the
-/// energy error stays near `2e-13` up to 10 000 balls (measured: `5e-14` at 100 balls,
-/// `2.3e-13` at 1 000; the error is proportional to the tolerance and to the length).
+/// energy error stays below `5e-13` up to 10 000 balls (measured: `5e-14` at 100 balls,
+/// `2.5e-13` at 1 000, `4.9e-13` at 10 000; `4.9e-12` at 100 000, where the tolerance can go
+/// no lower). At one tolerance the error is proportional to it and to the length.
 pub fn tolerance_for(balls: usize) -> f64 {
     (DEFAULT_TOLERANCE * 1000.0 / balls.max(1) as f64).clamp(MIN_TOLERANCE, DEFAULT_TOLERANCE)
 }

@@ -257,6 +257,9 @@ def simulate(
     force: bool = False,
     snapshot: Optional[float] = None,
     profile_ball: Optional[int] = None,
+    series: Optional[Sequence[int]] = None,
+    series_times: Optional[ArrayLike] = None,
+    series_step: Optional[float] = None,
     progress: Optional[Progress] = None,
 ) -> dict[str, Any]: ...
 

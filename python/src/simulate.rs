@@ -6,14 +6,19 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use solitary::bignum::Int;
 use solitary::numeric::chain::{
-    self, ChainConfig, ContactLaw, End, MAX_BALLS, Observe, Setup, Start, Striker,
+    self, ChainConfig, ContactLaw, End, MAX_BALLS, Observe, SeriesTimes, Setup, Start, Striker,
+    Trace,
 };
 
-use crate::args;
-use crate::arrays::{vector, with_nan};
+use crate::args::{self, Times};
+use crate::arrays::{shaped, vector, with_nan};
 use crate::errors::{self, input_error};
 use crate::json::to_python;
 use crate::progress::PyProgress;
+
+/// The step of the series' times when neither `series_times` nor `series_step` is given (as
+/// the CLI).
+const SERIES_STEP: f64 = 0.5;
 
 /// Where `profile_ball` samples the rescaled velocity: s = -6..6, step 0.05 (as the CLI).
 fn profile_samples() -> Vec<f64> {
@@ -158,6 +163,14 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 /// profile_ball : int, optional
 ///     Also give this ball's velocity rescaled to unit delay, for s = -6..6 (step 0.05); the
 ///     paper's chain only.
+/// series : sequence of int, optional
+///     Balls (1 to N) to record over time: velocity, displacement and the forces of their two
+///     contacts, read off the integration's dense output, with the chain's energy and momentum.
+/// series_times : array_like, optional
+///     The times of the series (any order, not negative, not after ``until``).
+/// series_step : float, optional
+///     Instead, every ``series_step`` from 0 to the end of the run, which need not be known
+///     in advance (default 0.5 when ``series_times`` is not given).
 /// progress : callable, optional
 ///     As for :func:`coefficients`; Ctrl-C stops the run.
 ///
@@ -172,7 +185,10 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 ///     ``peak_velocities`` (arrays, NaN for a ball without a maximum), ``final_time``,
 ///     ``stats`` (dict); ``setup`` for a chain other than uniform with free ends; with
 ///     ``snapshot``, ``snapshot`` = ``{"time", "crest", "velocities"}``; with
-///     ``profile_ball``, ``profile`` = ``{"ball", "delay", "peak_time", "s", "v"}``.
+///     ``profile_ball``, ``profile`` = ``{"ball", "delay", "peak_time", "s", "v"}``; with
+///     ``series``, ``series`` = ``{"balls", "times", "velocities", "positions",
+///     "forces_behind", "forces_ahead", "energy", "momentum"}``, the per-ball ones arrays of
+///     shape ``(len(balls), len(times))`` (the CLI's ``--series`` CSV).
 ///
 /// Raises
 /// ------
@@ -183,8 +199,8 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 /// solitary.Interrupted
 ///     On Ctrl-C.
 #[pyfunction]
-#[pyo3(signature = (balls = Int::from(100), n = 1.5, *, striker = 1.0, tol = None, striker_mass = None, masses = None, wall = None, precompression = None, init = "striker", velocities = None, until = None, force = false, snapshot = None, profile_ball = None, progress = None),
-    text_signature = "(balls=100, n=1.5, *, striker=1.0, tol=None, striker_mass=None, masses=None, wall=None, precompression=None, init='striker', velocities=None, until=None, force=False, snapshot=None, profile_ball=None, progress=None)")]
+#[pyo3(signature = (balls = Int::from(100), n = 1.5, *, striker = 1.0, tol = None, striker_mass = None, masses = None, wall = None, precompression = None, init = "striker", velocities = None, until = None, force = false, snapshot = None, profile_ball = None, series = None, series_times = None, series_step = None, progress = None),
+    text_signature = "(balls=100, n=1.5, *, striker=1.0, tol=None, striker_mass=None, masses=None, wall=None, precompression=None, init='striker', velocities=None, until=None, force=False, snapshot=None, profile_ball=None, series=None, series_times=None, series_step=None, progress=None)")]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -202,6 +218,9 @@ pub fn simulate<'py>(
     force: bool,
     snapshot: Option<f64>,
     profile_ball: Option<Int>,
+    series: Option<Vec<Int>>,
+    series_times: Option<Times<'py>>,
+    series_step: Option<f64>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     if let Some(callback) = &progress
@@ -244,10 +263,35 @@ pub fn simulate<'py>(
             "profile_ball needs the paper's chain (no other chain arguments)",
         ));
     }
-    let observe = Observe {
+    let mut observe = Observe {
         snapshot_times: snapshot.into_iter().collect(),
         ..Observe::default()
     };
+    if let Some(balls) = &series {
+        if balls.is_empty() {
+            return Err(input_error(py, "series needs at least one ball"));
+        }
+        observe.series_balls = balls
+            .iter()
+            .map(|b| args::count(py, "a series ball", b))
+            .collect::<PyResult<_>>()?;
+        observe.positions = true;
+        observe.series_times = match (&series_times, series_step) {
+            (Some(_), Some(_)) => {
+                return Err(input_error(
+                    py,
+                    "give series_times or series_step, not both",
+                ));
+            }
+            (Some(t), None) => SeriesTimes::At(args::finite_times(py, t)?.1.into_owned()),
+            (None, step) => SeriesTimes::Every(step.unwrap_or(SERIES_STEP)),
+        };
+    } else if series_times.is_some() || series_step.is_some() {
+        return Err(input_error(
+            py,
+            "series_times and series_step need series (the balls to record)",
+        ));
+    }
     let config = ChainConfig {
         balls: setup.balls(),
         exponent: n,
@@ -297,6 +341,9 @@ pub fn simulate<'py>(
         s.set_item("velocities", vector(py, snap.velocities))?;
         d.set_item("snapshot", s)?;
     }
+    if let Some(trace) = run.series {
+        d.set_item("series", series_dict(py, trace)?)?;
+    }
     if let Some(p) = profile {
         let s = PyDict::new(py);
         s.set_item("ball", p.ball)?;
@@ -306,6 +353,24 @@ pub fn simulate<'py>(
         s.set_item("v", vector(py, p.velocity))?;
         d.set_item("profile", s)?;
     }
+    Ok(d)
+}
+
+/// A series as arrays: one row per ball.
+fn series_dict(py: Python<'_>, trace: Trace) -> PyResult<Bound<'_, PyDict>> {
+    let shape = [trace.balls.len(), trace.times.len()];
+    let rows = |rows: Vec<Vec<f64>>| shaped(py, &shape, rows.concat());
+    let d = PyDict::new(py);
+    d.set_item("balls", trace.balls)?;
+    d.set_item("times", vector(py, trace.times))?;
+    d.set_item("velocities", rows(trace.velocities)?)?;
+    if let Some(positions) = trace.positions {
+        d.set_item("positions", rows(positions)?)?;
+    }
+    d.set_item("forces_behind", rows(trace.forces_behind)?)?;
+    d.set_item("forces_ahead", rows(trace.forces_ahead)?)?;
+    d.set_item("energy", vector(py, trace.energy))?;
+    d.set_item("momentum", vector(py, trace.momentum))?;
     Ok(d)
 }
 

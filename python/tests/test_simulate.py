@@ -116,3 +116,41 @@ def test_a_run_to_an_end_time_reports_its_time():
 def test_a_wave_still_forming_has_no_steady_delay():
     run = solitary.simulate(10)
     assert run["delay_steady"] is False and run["delay_spread"] > 1e-3
+
+
+def test_a_series_is_the_command_lines_csv_as_arrays(tmp_path):
+    csv = tmp_path / "s.csv"
+    run_cli("simulate", "--balls", "12", "--series", "1,6,12", "--series-out", str(csv),
+            "--format", "json")
+    rows = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+    s = solitary.simulate(12, series=[1, 6, 12])["series"]
+    assert s["balls"] == [1, 6, 12]
+    assert s["velocities"].shape == s["positions"].shape == (3, len(rows))
+    np.testing.assert_array_equal(s["times"], rows[:, 0])
+    assert np.all(s["times"] == 0.5 * np.arange(len(rows)))
+    np.testing.assert_array_equal(s["energy"], rows[:, 1])
+    np.testing.assert_array_equal(s["momentum"], rows[:, 2])
+    for b in range(3):
+        columns = rows[:, 3 + 4 * b: 7 + 4 * b].T
+        for name, column in zip(("velocities", "positions", "forces_behind", "forces_ahead"), columns):
+            np.testing.assert_array_equal(s[name][b], column, err_msg=f"{name} {b}")
+
+
+def test_a_series_follows_the_motion():
+    snapshot = 7.25
+    run = solitary.simulate(12, snapshot=snapshot, series=[1, 6, 7, 12],
+                            series_times=[snapshot, 0.0, 3.0])
+    s = run["series"]
+    assert list(s["times"]) == [snapshot, 0.0, 3.0]
+    # Read off the dense output against integrated to the snapshot time.
+    np.testing.assert_allclose(s["velocities"][:, 0],
+                               run["snapshot"]["velocities"][[0, 5, 6, 11]], atol=1e-12)
+    assert s["velocities"][0, 1] == 1.0 and np.all(s["positions"][:, 1] == 0.0)
+    # The contact between balls 6 and 7 seen from both sides.
+    np.testing.assert_array_equal(s["forces_ahead"][1], s["forces_behind"][2])
+    np.testing.assert_allclose(s["energy"], 0.5, rtol=1e-12)
+    np.testing.assert_allclose(s["momentum"], 1.0, rtol=1e-12)
+    fine = solitary.simulate(12, series=[6], series_step=0.25)
+    times = fine["series"]["times"]
+    assert times[-1] <= fine["final_time"] < times[-1] + 0.25
+    assert np.all(times == 0.25 * np.arange(len(times)))

@@ -82,7 +82,9 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "BALL")]
     pub profile_ball: Option<usize>,
     /// Balls to record over time (comma-separated): velocity, positions, contact forces,
-    /// with the chain's energy and momentum; written as CSV to --series-out.
+    /// with the chain's energy and momentum; written as CSV to --series-out. Read off the
+    /// integration's dense output, so accurate to the tolerance: far ahead of the wave, where
+    /// values are tiny, --snapshot gives integrated ones.
     #[arg(long, value_delimiter = ',', value_name = "B1,B2,..")]
     pub series: Option<Vec<usize>>,
     /// Times of the series: A:B:STEP or t1,t2,... (default: every 0.5 from 0 to the end of the run).

@@ -184,6 +184,9 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 ///     ``delay_steady`` False where the gaps never settle, as between walls), ``peak_times`` and
 ///     ``peak_velocities`` (arrays, NaN for a ball without a maximum), ``final_time``,
 ///     ``stats`` (dict); ``setup`` for a chain other than uniform with free ends; with
+///     ``init="wave"``, ``launched`` = ``{"delay", "peak", "time", "crest_at",
+///     "shape_change", "delay_change", "peak_change"}``, the chain against the exact wave
+///     when its crest is due ten balls short of the end (or at ``until``); with
 ///     ``snapshot``, ``snapshot`` = ``{"time", "crest", "velocities"}``; with
 ///     ``profile_ball``, ``profile`` = ``{"ball", "delay", "peak_time", "s", "v"}``; with
 ///     ``series``, ``series`` = ``{"balls", "times", "velocities", "positions",
@@ -333,6 +336,9 @@ pub fn simulate<'py>(
     d.set_item("stats", to_python(py, &run.stats)?)?;
     if !setup.has_unit_masses_and_free_ends() {
         d.set_item("setup", setup_dict(py, &setup)?)?;
+    }
+    if let Some(launched) = &run.launched {
+        d.set_item("launched", to_python(py, launched)?)?;
     }
     if let Some(snap) = run.snapshots.into_iter().next() {
         let s = PyDict::new(py);

@@ -6,10 +6,12 @@
 //! per ball (4.9e-2 off at ball 2, 1e-8 at ball 26, 3e-13 at ball 44), and within three
 //! balls of a free far end it feels the end (3.5e-9 off at ball 97 of 100). In between the
 //! gaps scatter by the accuracy of the peak times (a few 1e-14). So the steady range is
-//! found from the gaps themselves: the gaps of the middle half give a robust centre and
-//! scatter (median and median absolute deviation); the range extends from the middle as far
-//! as every gap stays within five times that scatter (and a few ulps of the times) of the
-//! centre; the delay is the least-squares slope of peak time against ball number over it.
+//! found from the gaps themselves: the gaps of the middle half (of the longest stretch of
+//! balls that peaked, where some in the middle never did, as behind the crest of a launched
+//! wave) give a robust centre and scatter (median and median absolute deviation); the range
+//! extends from the middle as far as every gap stays within five times that scatter (and a
+//! few ulps of the times) of the centre; the delay is the least-squares slope of peak time
+//! against ball number over it.
 //! Where no such stretch exists the middle half is fitted; either way the delay is marked
 //! unsteady unless its gaps agree to [`STEADY_SPREAD`].
 
@@ -53,16 +55,34 @@ fn median(mut values: Vec<f64>) -> f64 {
     }
 }
 
-/// The steady delay from the peak times (0-based by ball); `None` when fewer than
-/// [`MIN_PEAKS`] consecutive balls in the middle of the chain peaked.
-pub(super) fn measure(peak_times: &[Option<f64>]) -> Option<Delay> {
+/// The middle half (first and last index) of the chain, or where some balls there never
+/// peaked (those behind the crest of a launched wave), of its longest stretch of balls that
+/// did; `None` when that has fewer than [`MIN_PEAKS`] balls.
+fn middle_half(peak_times: &[Option<f64>]) -> Option<(usize, usize)> {
     let n = peak_times.len();
     let (lo, hi) = ((n / 4).max(1), (3 * n / 4).min(n.saturating_sub(2)));
-    if hi < lo + MIN_PEAKS - 1 {
-        return None;
+    if hi >= lo + MIN_PEAKS - 1 && peak_times[lo..=hi].iter().all(Option::is_some) {
+        return Some((lo, hi));
     }
-    let middle: Option<Vec<f64>> = peak_times[lo..=hi].iter().copied().collect();
-    let middle = middle?;
+    let (mut start, mut best) = (0, (0, 0));
+    for (i, t) in peak_times.iter().enumerate() {
+        if t.is_none() {
+            start = i + 1;
+        } else if i + 1 - start > best.1 - best.0 {
+            best = (start, i + 1);
+        }
+    }
+    let (from, len) = (best.0, best.1 - best.0);
+    let (lo, hi) = (from + len / 4, from + (3 * len / 4).saturating_sub(1));
+    (len >= MIN_PEAKS && hi >= lo + MIN_PEAKS - 1).then_some((lo, hi))
+}
+
+/// The steady delay from the peak times (0-based by ball); `None` when fewer than
+/// [`MIN_PEAKS`] consecutive balls peaked.
+pub(super) fn measure(peak_times: &[Option<f64>]) -> Option<Delay> {
+    let n = peak_times.len();
+    let (lo, hi) = middle_half(peak_times)?;
+    let middle: Vec<f64> = peak_times[lo..=hi].iter().flatten().copied().collect();
     let gaps: Vec<f64> = middle.windows(2).map(|w| w[1] - w[0]).collect();
     let centre = median(gaps.clone());
     let scatter = 1.4826 * median(gaps.iter().map(|g| (g - centre).abs()).collect());

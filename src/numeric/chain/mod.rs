@@ -106,6 +106,7 @@ pub use delay::{Delay, STEADY_SPREAD};
 pub use error::ChainError;
 pub use report::Report;
 pub use setup::{ContactLaw, End, Setup, Start, Striker};
+pub use wave_start::Launched;
 
 use serde::Serialize;
 
@@ -379,6 +380,10 @@ pub struct ChainRun {
     pub peak_velocities: Vec<Option<f64>>,
     /// The steady delay between peaks; `None` if the chain is too short.
     pub delay: Option<Delay>,
+    /// For a chain started with the exact wave, how it came through: `None` where it cannot
+    /// travel ten balls before it is compared (ten balls short of the end, or at the end
+    /// time).
+    pub launched: Option<Launched>,
     /// One per [`Observe::snapshot_times`], in that order.
     pub snapshots: Vec<Snapshot>,
     /// Present if [`Observe::series_balls`] was not empty.
@@ -480,7 +485,7 @@ pub fn simulate_setup(
         positions: observe.positions,
     };
     let record = run::run(setup, &plan, progress)?;
-    let run = summarize(setup, observe, record);
+    let run = summarize(setup, observe, record)?;
     check_finite(&run)?;
     check_energy(&run)?;
     Ok(run)
@@ -583,8 +588,18 @@ fn crest(velocities: &[f64]) -> usize {
     fastest + 1
 }
 
-fn summarize(setup: &Setup, observe: &Observe, record: Record) -> ChainRun {
+fn summarize(setup: &Setup, observe: &Observe, mut record: Record) -> Result<ChainRun> {
     let peak_times: Vec<Option<f64>> = record.peaks.iter().map(|p| p.map(|(t, _)| t)).collect();
+    let peak_velocities: Vec<Option<f64>> =
+        record.peaks.iter().map(|p| p.map(|(_, v)| v)).collect();
+    let delay = delay::measure(&peak_times);
+    let launched = match record.probe.take() {
+        Some((launch, probe)) => {
+            let at_probe = record.landed.pop().unwrap_or_default();
+            Some(launch.compare(probe, &at_probe, delay, &peak_velocities)?)
+        }
+        None => None,
+    };
     let snapshots = observe
         .snapshot_times
         .iter()
@@ -617,16 +632,17 @@ fn summarize(setup: &Setup, observe: &Observe, record: Record) -> ChainRun {
         (record.final_momentum - p0) / p0.abs()
     };
     let e0 = record.initial_energy;
-    ChainRun {
+    Ok(ChainRun {
         tolerance: setup.tolerance,
         final_time: record.final_time,
         energy_error: (record.final_energy - e0) / e0,
         max_energy_drift: record.max_energy_drift,
         unspent_energy: record.unspent_energy,
         momentum_error,
-        delay: delay::measure(&peak_times),
-        peak_velocities: record.peaks.iter().map(|p| p.map(|(_, v)| v)).collect(),
+        delay,
+        peak_velocities,
         peak_times,
+        launched,
         final_velocities: record.final_velocities,
         snapshots,
         series,
@@ -642,7 +658,7 @@ fn summarize(setup: &Setup, observe: &Observe, record: Record) -> ChainRun {
             retreats: record.retreats,
             widest: record.widest,
         },
-    }
+    })
 }
 
 /// An energy error above this is a motion not to be trusted, whatever the tolerance: the

@@ -5,7 +5,9 @@ use std::fmt::{self, Write};
 
 use serde::{Serialize, Serializer};
 
-use super::{ChainRun, End, Profile, RunStats, STEADY_SPREAD, Setup, Snapshot, Start, Trace};
+use super::{
+    ChainRun, End, Launched, Profile, RunStats, STEADY_SPREAD, Setup, Snapshot, Start, Trace,
+};
 
 /// A run with what it was started from.
 #[derive(Clone, Copy, Debug)]
@@ -44,6 +46,8 @@ struct Json<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     setup: Option<&'a Setup>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    launched: Option<&'a Launched>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     snapshot: Option<&'a Snapshot>,
     #[serde(skip_serializing_if = "Option::is_none")]
     profile: Option<ProfileJson<'a>>,
@@ -79,6 +83,7 @@ impl Serialize for Report<'_> {
             final_time: run.final_time,
             stats: run.stats,
             setup: self.with_setup.then_some(self.setup),
+            launched: run.launched.as_ref(),
             snapshot: run.snapshots.first(),
             profile: self.profile.map(|p| ProfileJson {
                 ball: p.ball,
@@ -143,6 +148,25 @@ impl fmt::Display for Report<'_> {
                 Decimals(d.mean, 12),
                 d.spread
             )?;
+        }
+        if let Some(l) = &run.launched {
+            write!(
+                f,
+                "launched wave (exact delay {}, peak {}): at t = {} its crest is due at ball {:.1}, \
+                 and the velocities differ from the exact wave's by at most {:.1e} of the peak",
+                Decimals(l.delay, 12),
+                l.peak,
+                Decimals(l.time, 6),
+                l.crest_at,
+                l.shape_change
+            )?;
+            if let (Some(d), Some(p)) = (l.delay_change, l.peak_change) {
+                write!(
+                    f,
+                    "; the fitted delay is {d:.1e} off the exact one, the peaks at most {p:.1e}"
+                )?;
+            }
+            writeln!(f)?;
         }
         writeln!(f, "final velocities:")?;
         for (i, x) in v.iter().enumerate() {

@@ -9,7 +9,7 @@ use super::clock::{Clock, chronological};
 use super::earliest::Earliest;
 use super::model::{Active, Model, Run, Watch};
 use super::setup::{Setup, Start};
-use super::wave_start;
+use super::wave_start::Launch;
 use super::{ChainError, MAX_SAMPLES, SeriesTimes};
 use crate::error::Result;
 use crate::ode::{Advance, Direction, Dop853, EventHit, Options, Stats};
@@ -95,8 +95,10 @@ pub(super) struct Record {
     pub peaks: Vec<Option<(f64, f64)>>,
     /// Largest `|E(t) - E(0)| / E(0)` over the ends of all steps.
     pub max_energy_drift: f64,
-    /// Velocities at each landing, in the order of `Plan::landings`.
+    /// Velocities at each landing, in the order of `Plan::landings`, then at the probe's.
     pub landed: Vec<Vec<f64>>,
+    /// A launched wave, with the time at which it is compared with the exact one.
+    pub probe: Option<(Launch, f64)>,
     pub samples: Samples,
     /// The exchangeable energy at the end, relative to the initial energy.
     pub unspent_energy: f64,
@@ -499,8 +501,11 @@ fn step_budget(balls: usize, duration: Option<f64>) -> usize {
     (crossing + colliding) as usize
 }
 
-/// The initial velocities and compressions of a setup.
-pub(super) fn initial_state(setup: &Setup, model: &Model) -> Result<(Vec<f64>, Vec<f64>)> {
+/// Velocities, compressions, and the exact wave a run starts from if it does.
+type InitialState = (Vec<f64>, Vec<f64>, Option<Launch>);
+
+/// The initial velocities and compressions of a setup, and the exact wave it launches.
+pub(super) fn initial_state(setup: &Setup, model: &Model) -> Result<InitialState> {
     let n = setup.balls();
     let mut x = model.rest.clone();
     let v = match &setup.start {
@@ -513,19 +518,27 @@ pub(super) fn initial_state(setup: &Setup, model: &Model) -> Result<(Vec<f64>, V
         }
         Start::Velocities(v) => v.clone(),
         Start::Wave { crest, peak } => {
-            let (v, xw) = wave_start::place(setup, *crest, *peak)?;
+            let launch = Launch::new(setup, *crest, *peak)?;
+            let (v, xw) = launch.place(n)?;
             x[1..n].copy_from_slice(&xw);
-            v
+            return Ok((v, x, Some(launch)));
         }
     };
-    Ok((v, x))
+    Ok((v, x, None))
 }
 
 /// Integrates `setup` (already validated).
 pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result<Record> {
     let model = Model::new(setup);
     let n = model.balls;
-    let (v0s, x0s) = initial_state(setup, &model)?;
+    let (v0s, x0s, launch) = initial_state(setup, &model)?;
+    // A launched wave is compared with the exact one at a time of its own, after the
+    // landings asked for.
+    let probe = match &launch {
+        Some(l) => l.probe(n, setup.end_time)?,
+        None => None,
+    };
+    let landings: Vec<f64> = plan.landings.iter().copied().chain(probe).collect();
     let v_max = v0s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let (v_scale, x_scale) = scales(setup, v_max);
     let atol = setup.tolerance * v_scale.min(x_scale);
@@ -600,7 +613,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     // Work of the integrators already dropped (when every ball flew freely).
     let mut spent = Stats::default();
     let mut now = 0.0;
-    let landing_order = chronological(plan.landings);
+    let landing_order = chronological(&landings);
     let mut clock = Clock::new(plan.series_times);
     let nseries = plan.series_balls.len();
     let ntimes = clock.listed();
@@ -614,7 +627,8 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         final_velocities: Vec::new(),
         peaks: vec![None; n],
         max_energy_drift: 0.0,
-        landed: vec![Vec::new(); plan.landings.len()],
+        landed: vec![Vec::new(); landings.len()],
+        probe: None,
         samples: Samples {
             velocity: grid(nseries),
             position: grid(if plan.positions { nseries } else { 0 }),
@@ -667,7 +681,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
         }
         let landing = landing_order
             .get(next_landing)
-            .map_or(f64::INFINITY, |&i| plan.landings[i]);
+            .map_or(f64::INFINITY, |&i| landings[i]);
         let target = landing.min(chain.next_landing()).min(end_time);
         hits.clear();
         let mut outcome = Advance::Reached;
@@ -788,7 +802,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
             .max_energy_drift
             .max((energy - initial_energy).abs() / initial_energy);
         while let Some(&i) = landing_order.get(next_landing) {
-            if plan.landings[i] > t {
+            if landings[i] > t {
                 break;
             }
             record.landed[i] = velocities(&chain, &z);
@@ -836,6 +850,7 @@ pub(super) fn run(setup: &Setup, plan: &Plan, progress: &dyn Progress) -> Result
     record.final_time = t;
     record.final_velocities = final_velocities;
     record.stats = spent;
+    record.probe = launch.zip(probe);
     Ok(record)
 }
 

@@ -598,6 +598,53 @@ fn the_launched_wave_travels_unchanged() {
     let v = run.peak_velocities[100].unwrap();
     assert!((v / peak - 1.0).abs() < 1e-9, "{v}");
     assert!(run.energy_error.abs() < 1e-12, "{:e}", run.energy_error);
+    // The run's own account: crest due at ball 110, ninety balls after the launch.
+    let l = run.launched.unwrap();
+    assert_eq!((l.delay, l.peak), (b, peak));
+    assert!((l.time - 90.0 * b).abs() < 1e-12 && (l.crest_at - 110.0).abs() < 1e-12);
+    assert!(l.shape_change < 1e-11, "{l:?}");
+    assert_eq!(l.delay_change, Some(delay.mean / b - 1.0));
+    assert!(l.peak_change.unwrap() < 1e-12, "{l:?}");
+}
+
+/// The shape change is the chain against the exact wave moved on to the same time: the
+/// velocities a snapshot integrates to that time give the run's figure, and the wave moved
+/// on by a tenth of a delay too far is a tenth of a delay's change of shape away.
+#[test]
+fn the_shape_change_is_measured_against_the_wave_moved_on() {
+    let (run, b, _) = launched(60);
+    let l = run.launched.unwrap();
+    // Balls 1 to 19 never peak (the crest starts at ball 20): the delay is fitted to those
+    // that do.
+    let delay = run.delay.unwrap();
+    assert!(delay.first_ball >= 21 && delay.steady, "{delay:?}");
+    assert!(l.delay_change.unwrap().abs() < 1e-12, "{l:?}");
+    let mut setup = Setup::struck(60, ContactLaw::HERTZ, 1.0, DEFAULT_TOLERANCE);
+    setup.start = Start::Wave {
+        crest: 20,
+        peak: 1.0,
+    };
+    let observe = Observe {
+        snapshot_times: vec![l.time],
+        ..Observe::default()
+    };
+    let quiet = &crate::progress::Quiet;
+    let with_snapshot = simulate_setup(&setup, &observe, false, quiet).unwrap();
+    let velocities = &with_snapshot.snapshots[0].velocities;
+    let launch = wave_start::Launch::new(&setup, 20, 1.0).unwrap();
+    let again = launch.compare(l.time, velocities, run.delay, &run.peak_velocities);
+    assert_eq!(again.unwrap(), l);
+    let late = launch.compare(
+        l.time + 0.1 * b,
+        velocities,
+        run.delay,
+        &run.peak_velocities,
+    );
+    let late = late.unwrap().shape_change;
+    assert!(late > 0.05 && late < 0.5, "{late}");
+    assert!(l.shape_change < 1e-12, "{l:?}");
+    // A struck chain launches nothing.
+    assert!(paper_run().launched.is_none());
 }
 
 /// `cargo test --release --lib numeric::chain::tests::long -- --ignored` (a few seconds).
@@ -609,6 +656,8 @@ fn long_chains_and_a_long_launched_wave() {
     assert!((delay.mean / b - 1.0).abs() < 1e-9, "{} vs {b}", delay.mean);
     let v = run.peak_velocities[1020].unwrap();
     assert!((v / peak - 1.0).abs() < 1e-9, "{v}");
+    let shape = run.launched.unwrap().shape_change;
+    assert!(shape < 1e-9, "{shape:e} after 1070 balls");
     let config = ChainConfig {
         balls: 10_000,
         tolerance: tolerance_for(10_000),

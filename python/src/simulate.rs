@@ -185,7 +185,7 @@ fn setup(py: Python<'_>, c: &Chain) -> PyResult<Setup> {
 ///     ``peak_velocities`` (arrays, NaN for a ball without a maximum), ``final_time``,
 ///     ``stats`` (dict); ``setup`` for a chain other than uniform with free ends; with
 ///     ``init="wave"``, ``launched`` = ``{"delay", "peak", "time", "crest_at",
-///     "shape_change", "delay_change", "peak_change"}``, the chain against the exact wave
+///     "shape_change", "unchanged", "delay_change", "peak_change"}``, the chain against the exact wave
 ///     when its crest is due ten balls short of the end (or at ``until``); with
 ///     ``snapshot``, ``snapshot`` = ``{"time", "crest", "velocities"}``; with
 ///     ``profile_ball``, ``profile`` = ``{"ball", "delay", "peak_time", "s", "v"}``; with

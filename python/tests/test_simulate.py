@@ -70,6 +70,8 @@ def test_a_launched_wave_as_the_command_line():
     # Launched with the exact wave, the steady part peaks at the requested velocity.
     np.testing.assert_allclose(run["peak_velocities"][25:35], 0.5, rtol=1e-6)
     launched = run["launched"]
+    assert set(launched) == set(cli["launched"])
+    assert launched.pop("unchanged") is cli["launched"].pop("unchanged") is True
     assert launched == pytest.approx(cli["launched"], rel=1e-12, abs=1e-15)
     assert launched["crest_at"] == pytest.approx(50.0) and launched["peak"] == 0.5
     assert launched["shape_change"] < 1e-11 and abs(launched["delay_change"]) < 1e-11

@@ -106,7 +106,7 @@ pub use delay::{Delay, STEADY_SPREAD};
 pub use error::ChainError;
 pub use report::Report;
 pub use setup::{ContactLaw, End, Setup, Start, Striker};
-pub use wave_start::Launched;
+pub use wave_start::{Launched, UNCHANGED};
 
 use serde::Serialize;
 

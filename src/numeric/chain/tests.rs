@@ -643,6 +643,19 @@ fn the_shape_change_is_measured_against_the_wave_moved_on() {
     let late = late.unwrap().shape_change;
     assert!(late > 0.05 && late < 0.5, "{late}");
     assert!(l.shape_change < 1e-12, "{l:?}");
+    assert!(l.unchanged);
+    // A wave far wider than the chain is cut off at its ends, and says so.
+    let mut wide = setup.clone();
+    wide.contacts = vec![
+        ContactLaw {
+            stiffness: 1.0,
+            exponent: 1.0001,
+        };
+        59
+    ];
+    let cut = simulate_setup(&wide, &Observe::default(), false, quiet).unwrap();
+    let cut = cut.launched.unwrap();
+    assert!(cut.shape_change > 0.1 && !cut.unchanged, "{cut:?}");
     // A struck chain launches nothing.
     assert!(paper_run().launched.is_none());
 }

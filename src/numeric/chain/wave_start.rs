@@ -18,6 +18,11 @@ const ROUND_OFF: f64 = 1e-15;
 const SHORT_OF_END: usize = 10;
 /// The fewest balls the wave travels before it is compared.
 const MIN_TRAVEL: usize = 10;
+/// The largest shape change of a wave that travels unchanged: at n = 3/2 it is 2e-13 after
+/// 270 balls and 1.2e-11 after 1 070; a wave wider than the chain, cut off at its ends
+/// (n = 1.0001 on 40 balls, where 19 balls behind the crest it is still at 0.9 of its
+/// peak), changes by its whole peak.
+pub const UNCHANGED: f64 = 1e-6;
 
 /// The exact wave a [`super::Start::Wave`] launches, solved once to place it and to compare
 /// with it.
@@ -42,6 +47,8 @@ pub struct Launched {
     /// to it) and the exact wave's there, relative to the peak: the change of shape and of
     /// phase together.
     pub shape_change: f64,
+    /// Whether that is at most [`UNCHANGED`].
+    pub unchanged: bool,
     /// The fitted delay against the exact one, `b_fit / b - 1`; none without a fitted delay.
     pub delay_change: Option<f64>,
     /// The largest `|v_peak / peak - 1|` over the balls of the fitted delay.
@@ -130,6 +137,7 @@ impl Launch {
             time,
             crest_at: crest + time / b,
             shape_change,
+            unchanged: shape_change <= UNCHANGED,
             delay_change: delay.map(|d| d.mean / b - 1.0),
             peak_change,
         })

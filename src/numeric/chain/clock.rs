@@ -1,6 +1,20 @@
-//! The order in which a run meets the times it was asked to observe.
+//! The times a run is asked to observe, and the order in which it meets them.
 
-use super::SeriesTimes;
+/// When a series is sampled.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SeriesTimes {
+    /// At these times, in any order.
+    At(Vec<f64>),
+    /// Every `step` from 0 to the end of the run: its end time, or the time it stops by
+    /// itself, which is not known before it does.
+    Every(f64),
+}
+
+impl Default for SeriesTimes {
+    fn default() -> SeriesTimes {
+        SeriesTimes::At(Vec::new())
+    }
+}
 
 /// Indices of `times` in increasing order of time.
 pub(super) fn chronological(times: &[f64]) -> Vec<usize> {

@@ -102,6 +102,7 @@ mod setup;
 mod tests;
 mod wave_start;
 
+pub use clock::SeriesTimes;
 pub use delay::{Delay, STEADY_SPREAD};
 pub use error::ChainError;
 pub use report::Report;
@@ -282,22 +283,6 @@ pub struct Observe {
     pub series_balls: Vec<usize>,
     pub series_times: SeriesTimes,
     pub positions: bool,
-}
-
-/// When a series is sampled.
-#[derive(Clone, Debug, PartialEq)]
-pub enum SeriesTimes {
-    /// At these times, in any order.
-    At(Vec<f64>),
-    /// Every `step` from 0 to the end of the run: its end time, or the time it stops by
-    /// itself, which is not known before it does.
-    Every(f64),
-}
-
-impl Default for SeriesTimes {
-    fn default() -> SeriesTimes {
-        SeriesTimes::At(Vec::new())
-    }
 }
 
 impl Observe {

@@ -5,12 +5,13 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use super::clock::{Clock, chronological};
+use super::MAX_SAMPLES;
+use super::clock::{Clock, SeriesTimes, chronological};
 use super::earliest::Earliest;
+use super::error::ChainError;
 use super::model::{Active, Model, Run, Watch};
 use super::setup::{Setup, Start};
 use super::wave_start::Launch;
-use super::{ChainError, MAX_SAMPLES, SeriesTimes};
 use crate::error::Result;
 use crate::ode::{Advance, Direction, Dop853, EventHit, Options, Stats};
 use crate::progress::{Progress, checkpoint};

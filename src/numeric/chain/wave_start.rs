@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use super::delay::Delay;
 use super::setup::Setup;
 use crate::error::Result;
 use crate::numeric::wave::{self, Wave};
@@ -111,7 +112,7 @@ impl Launch {
         &self,
         time: f64,
         velocities: &[f64],
-        delay: Option<super::Delay>,
+        delay: Option<Delay>,
         peaks: &[Option<f64>],
     ) -> Result<Launched> {
         let scaled = self.wave.with_peak_velocity(self.peak)?;

@@ -26,7 +26,8 @@ pub enum WallArg {
 pub enum InitArg {
     /// Ball 1 (and any --striker-mass) struck at the striker velocity, the rest at rest.
     Striker,
-    /// The exact travelling wave, crest at ball 20, peak velocity = the striker velocity.
+    /// The exact travelling wave, crest at ball 20, peak velocity = the striker velocity;
+    /// the report holds the chain against it when its crest is due ten balls short of the end.
     Wave,
 }
 

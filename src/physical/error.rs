@@ -1,7 +1,7 @@
 //! Why a request in physical units could not be answered.
 
 use crate::error::Kind;
-use crate::text::sig;
+use crate::text::{shortest, sig};
 
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -83,15 +83,6 @@ pub enum PhysicalError {
         sig(*limit, 1)
     )]
     SimulationMismatch { relative: f64, limit: f64 },
-}
-
-/// `x` as written in the shortest form that reads back exactly: `-0.004`, `1e300`.
-fn shortest(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
 }
 
 impl PhysicalError {

@@ -37,6 +37,16 @@ pub fn fraction(n: f64) -> String {
     format!("{n}")
 }
 
+/// `x` as written in the shortest form that reads back exactly, with an exponent where plain
+/// decimals would run long: `-0.004`, `1.5`, `1e300`.
+pub fn shortest(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// A duration for people: `0.3 s`, `42 s`, `12 min`, `3.5 h`, `2.1 days`.
 pub fn duration(seconds: f64) -> String {
     if seconds < 10.0 {

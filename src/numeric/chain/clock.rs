@@ -10,6 +10,21 @@ pub enum SeriesTimes {
     Every(f64),
 }
 
+impl SeriesTimes {
+    /// The first `count` times of a grid, or the listed times.
+    pub(super) fn taken(&self, count: usize) -> Vec<f64> {
+        match self {
+            SeriesTimes::At(times) => times.clone(),
+            SeriesTimes::Every(step) => (0..count).map(|k| grid_time(*step, k)).collect(),
+        }
+    }
+}
+
+/// Time `k` of a grid of `step`.
+fn grid_time(step: f64, k: usize) -> f64 {
+    k as f64 * step
+}
+
 impl Default for SeriesTimes {
     fn default() -> SeriesTimes {
         SeriesTimes::At(Vec::new())
@@ -74,7 +89,7 @@ impl Clock<'_> {
     fn next_sample(&self) -> Option<(usize, f64)> {
         match self.times {
             SeriesTimes::At(t) => self.order.get(self.next).map(|&i| (i, t[i])),
-            SeriesTimes::Every(step) => Some((self.next, self.next as f64 * step)),
+            SeriesTimes::Every(step) => Some((self.next, grid_time(*step, self.next))),
         }
     }
 }

@@ -596,10 +596,7 @@ fn summarize(setup: &Setup, observe: &Observe, mut record: Record) -> Result<Cha
         })
         .collect();
     let samples = record.samples;
-    let times = match &observe.series_times {
-        SeriesTimes::At(times) => times.clone(),
-        SeriesTimes::Every(step) => (0..samples.energy.len()).map(|k| k as f64 * step).collect(),
-    };
+    let times = observe.series_times.taken(samples.energy.len());
     let series = (!observe.series_balls.is_empty()).then(|| Trace {
         times,
         balls: observe.series_balls.clone(),

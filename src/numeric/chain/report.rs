@@ -5,6 +5,8 @@ use std::fmt::{self, Write};
 
 use serde::{Serialize, Serializer};
 
+use crate::text::shortest;
+
 use super::{
     ChainRun, End, Launched, Profile, RunStats, STEADY_SPREAD, Setup, Snapshot, Start, Trace,
     UNCHANGED,
@@ -109,9 +111,11 @@ impl fmt::Display for Report<'_> {
             setup.contacts[0].exponent
         )?;
         match &setup.start {
-            Start::Strikers(s) => write!(f, "striker velocity {}", Plain(s[0].velocity))?,
+            Start::Strikers(s) => write!(f, "striker velocity {}", shortest(s[0].velocity))?,
             Start::Velocities(_) => write!(f, "velocities given")?,
-            Start::Wave { peak, .. } => write!(f, "exact wave of peak velocity {}", Plain(*peak))?,
+            Start::Wave { peak, .. } => {
+                write!(f, "exact wave of peak velocity {}", shortest(*peak))?
+            }
         }
         writeln!(f, ", tolerance {:e}", run.tolerance)?;
         let st = run.stats;
@@ -156,7 +160,7 @@ impl fmt::Display for Report<'_> {
                 "launched wave (exact delay {}, peak {}): at t = {} its crest is due at ball {:.1}, \
                  and the velocities differ from the exact wave's by at most {:.1e} of the peak",
                 Decimals(l.delay, 12),
-                Plain(l.peak),
+                shortest(l.peak),
                 Decimals(l.time, 6),
                 l.crest_at,
                 l.shape_change
@@ -231,21 +235,6 @@ impl Trace {
             s.push('\n');
         }
         s
-    }
-}
-
-/// A value as the shortest decimal that reads back as it, or in scientific notation where
-/// that would run to dozens of digits (a striker at `1e100`).
-struct Plain(f64);
-
-impl fmt::Display for Plain {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let x = self.0;
-        if x == 0.0 || (1e-4..1e9).contains(&x.abs()) {
-            write!(f, "{x}")
-        } else {
-            write!(f, "{x:e}")
-        }
     }
 }
 
